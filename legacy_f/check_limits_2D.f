@@ -1,0 +1,85 @@
+c     check_limits_2D -- before each cell rebuild: wraps fluid particles
+c     through the x-periodic boundary, parks particles that left the
+c     container (lost particles), and grows or restores the number of
+c     cell rows to cover the highest fluid particle.
+c     Spec algorithm.md 11, 12, 17.15.
+      subroutine check_limits_2D
+      include 'common.2D'
+      integer i, ilost, kk
+      real zmax_fluid, dz_top
+
+      zmax_fluid = 0.
+      ilost = 0
+      do i = nb + 1, np
+         if (zp(i) .gt. zmax_fluid) zmax_fluid = zp(i)
+         if (iflag(i) .eq. 1) then
+            if (xp(i) .gt. xmax_container .or.
+     &          xp(i) .lt. xmin_container .or.
+     &          zp(i) .lt. zmin_container) then
+               if (i_periodicOBs(1) .eq. 1 .and.
+     &             zp(i) .gt. zmin_container) then
+                  call check_limits_wrap_2D(i)
+               else
+                  ilost = ilost + 1
+                  nlost = nlost + 1
+                  write(6, 100) i, xp(i), zp(i)
+                  write(6, 101) nlost, time
+                  iflag(i) = 0
+                  xp(i) = xtrash
+                  zp(i) = ztrash
+                  up(i) = 0.
+                  wp(i) = 0.
+                  um1(i) = 0.
+                  uo(i) = 0.
+                  wm1(i) = 0.
+                  wo(i) = 0.
+               endif
+            endif
+         endif
+      enddo
+  100 format(' Particle out of limits: ', i8, ' last X position: ',
+     &     e16.8, ' last Z-position: ', e16.8)
+  101 format(' Number ', i8, ' time ', e16.8)
+
+      if (i_periodicOBs(1) .eq. 1) then
+         do i = nbf + 1, nb
+            if (zp(i) .gt. zmax_fluid) zmax_fluid = zp(i)
+            if (xp(i) .gt. xmax_container .or.
+     &          xp(i) .lt. xmin_container) call check_limits_wrap_2D(i)
+         enddo
+      endif
+
+c     ---- grid rows ----
+      dz_top = zmax_fluid - zcontrol
+      if (dz_top .gt. 0.) then
+         kk = int(dz_top*one_over_2h) + 1
+         zmax = zcontrol + two_h*real(kk)
+         ncz = int((zmax - zmin)*one_over_2h) + 1
+         nct = ncx*ncz
+         if (nct .gt. nct_max) then
+            write(0, 102) nct, nct_max
+            call exit(1)
+         endif
+         do i = nct_ini + 1, nct
+            nc(i, 1) = 0
+         enddo
+      else
+         zmax = zcontrol
+         nct = nct_ini
+         ncz = ncz_ini
+      endif
+  102 format(' SPHYSICS_2D: the cell grid grew to ', i8,
+     &     ' cells, over the limit of ', i6,
+     &     ' (fluid far above the container)')
+
+      if (ilost .ge. 100) then
+         write(0, *) 'SPHYSICS_2D: ', ilost,
+     &        ' particles left the domain in one step (limit 100);',
+     &        ' stopping at time ', time
+         call exit(1)
+      endif
+      if (ncz .lt. 1) then
+         write(0, *) 'SPHYSICS_2D: no cell rows left (ncz < 1)'
+         call exit(1)
+      endif
+      end

@@ -1,0 +1,13 @@
+c     dump_keep_rates_2D -- debugging aid: keeps the rates of the first
+c     force evaluation of a step (acceleration without gravity, density
+c     rate) for dump_state_2D.
+      subroutine dump_keep_rates_2D
+      include 'common.2D'
+      integer i
+
+      do i = nb + 1, np
+         ax_dump(i) = ax(i)
+         az_dump(i) = az(i)
+         ar_dump(i) = ar(i)
+      enddo
+      end

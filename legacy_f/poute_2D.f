@@ -1,0 +1,50 @@
+c     poute_2D -- writes one particle snapshot: PART_<ngrab> (ikind 1),
+c     DETPART_<ngrabdet> (ikind 2) or EPART (ikind 3), np lines
+c     7E16.8 of x, z, u, w, rho, p, m; appends the DT line; rewrites
+c     Floating_Bodies.RESTART; with i_vort = 1 writes VORT_<ngrab> for
+c     PART snapshots.  Spec file-formats.md 3.1-3.3, 3.6.
+      subroutine poute_2D(ikind, iuDT)
+      include 'common.2D'
+      integer ikind, iuDT
+      integer i, iu
+      character*40 fname
+
+      if (ikind .eq. 1) then
+         write(fname, '(a,i4.4)') 'PART_', ngrab
+      else if (ikind .eq. 2) then
+         write(fname, '(a,i4.4)') 'DETPART_', ngrabdet
+      else
+         fname = 'EPART'
+      endif
+      if (ikind .ne. 3) write(6, *) fname
+
+      iu = 23
+      open(iu, file = fname, status = 'replace')
+      do i = 1, np
+         write(iu, '(7e16.8)') xp(i), zp(i), up(i), wp(i), rhop(i),
+     &        p(i), pm(i)
+      enddo
+      close(iu)
+
+      write(iuDT, *) time, dt1, dt2, dtnew
+
+      if (ikind .eq. 1 .and. i_vort .eq. 1) then
+         write(fname, '(a,i4.4)') 'VORT_', ngrab
+         open(iu, file = fname, status = 'replace')
+         do i = 1, nb
+            write(iu, '(e16.8)') 0.
+         enddo
+         do i = nb + 1, np
+            write(iu, '(e16.8)') vort_a(i) - vort_b(i)
+         enddo
+         close(iu)
+      endif
+
+      open(iu, file = 'Floating_Bodies.RESTART', status = 'replace')
+      write(iu, *) 0
+      write(iu, *) 0
+      close(iu)
+
+      write(6, *) 'In poute_2D, itime = ', itime
+      write(6, *) 'time, dt ', time, dt, ' ok'
+      end

@@ -1,0 +1,18 @@
+c     self_2D -- one same-cell visit of cell j1, dispatched like
+c     celij_2D.
+      subroutine self_2D(iwhat, j1, kind_p1, ini_kind_p2)
+      include 'common.2D'
+      integer iwhat, j1, kind_p1, ini_kind_p2
+
+      if (iwhat .eq. 1) then
+         if (IBC .eq. 1) then
+            call self_BC_Monaghan_2D(j1, kind_p1, ini_kind_p2)
+         else
+            call self_BC_Dalrymple_2D(j1, kind_p1, ini_kind_p2)
+         endif
+      else if (iwhat .eq. 2) then
+         call pre_self_Shepard_2D(j1)
+      else
+         call pre_self_MLS_2D(iwhat - 2, j1)
+      endif
+      end

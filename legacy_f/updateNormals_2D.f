@@ -1,0 +1,44 @@
+c     updateNormals_2D -- normal, tangent and the spacings to the two
+c     linked neighbours of repulsive boundary particles n1..n2, from
+c     their positions (a link to the particle itself is replaced by
+c     the mirror image of the other neighbour).  Spec algorithm.md 7.2,
+c     particle-generation.md 3.2.
+      subroutine updateNormals_2D(n1, n2)
+      include 'common.2D'
+      integer n1, n2
+      integer ib, ip, iq
+      real dxf, dzf, dxb, dzb, dxs, dzs, rn
+
+      do ib = n1, n2
+         ip = iBP_prev(ib)
+         iq = iBP_next(ib)
+         dxf = xp(iq) - xp(ib)
+         dzf = zp(iq) - zp(ib)
+         dxb = xp(ib) - xp(ip)
+         dzb = zp(ib) - zp(ip)
+         if (iq .eq. ib) then
+            dxf = dxb
+            dzf = dzb
+         endif
+         if (ip .eq. ib) then
+            dxb = dxf
+            dzb = dzf
+         endif
+         dxs = dxf + dxb
+         dzs = dzf + dzb
+         rn = sqrt(dxs*dxs + dzs*dzs)
+         if (rn .gt. 0.) then
+            xnb(ib) = -dzs/rn
+            znb(ib) = dxs/rn
+         else
+            xnb(ib) = 0.
+            znb(ib) = 0.
+         endif
+         tnx(ib) = znb(ib)
+         tnz(ib) = -xnb(ib)
+         deltap_fwd(ib) = sqrt(dxf*dxf + dzf*dzf)
+         deltap_back(ib) = sqrt(dxb*dxb + dzb*dzb)
+         if (deltap_fwd(ib) .eq. 0.) deltap_fwd(ib) = 0.001*h
+         if (deltap_back(ib) .eq. 0.) deltap_back(ib) = 0.001*h
+      enddo
+      end

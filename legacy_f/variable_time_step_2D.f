@@ -1,0 +1,42 @@
+c     variable_time_step_2D -- CFL time step from the last force
+c     evaluation: dt1 from the largest SPH acceleration (found without
+c     gravity, gravity then added), dt2 from the largest sound speed
+c     and the viscous monitor visc_dt; dtnew = CFL*min(dt1, dt2).
+c     Spec algorithm.md 10, 17.11.
+      subroutine variable_time_step_2D
+      include 'common.2D'
+      integer i, i_max, i1
+      real fa, fa_max, cs_max, y, s
+
+      fa_max = -1000.
+      cs_max = -1000.
+      i_max  = -1000
+      if (IBC .eq. 1) then
+         i1 = nstart
+      else
+         i1 = nb + 1
+      endif
+      do i = i1, np
+         fa = sqrt(ax(i)*ax(i) + az(i)*az(i))
+         if (fa .ge. fa_max) then
+            i_max  = i
+            fa_max = fa
+         endif
+         if (cs(i) .ge. cs_max) cs_max = cs(i)
+      enddo
+
+      if (i_max .gt. 0) then
+         y = (ax(i_max) + grx)*(ax(i_max) + grx)
+     &     + (az(i_max) + grz)*(az(i_max) + grz)
+      else
+         y = grx*grx + grz*grz
+      endif
+      s = y**0.25
+      dt1 = sqrt(h)/s
+      if (cs_max .gt. 0.) then
+         dt2 = h/(cs_max + h*visc_dt)
+      else
+         dt2 = dt1
+      endif
+      dtnew = CFL_number*min(dt1, dt2)
+      end

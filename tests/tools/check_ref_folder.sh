@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# check_ref_folder.sh REFDIR [LABEL]
+# Runs the generator on REFDIR/deck.txt in a fresh folder, compares every
+# generator file stored in REFDIR byte for byte, then (if REFDIR holds
+# solver outputs) runs the solver there and compares every stored solver
+# file.  The programs are $GEN (fed the deck on stdin) and $SOLVE (run in
+# the folder), by default legacy_f's.  V3_restart-style folders
+# (INDAT.stage1 present) are run in two stages.  Prints one PASS/FAIL line.
+set -u
+. "$(dirname "$0")/common.sh"
+GEN=${GEN:-$BIN/SPHYSICSgen_2D}
+SOLVE=${SOLVE:-$BIN/SPHYSICS_2D}
+r=$1; label=${2:-$(basename "$r")}
+w=$(tmpdir); trap 'rm -rf "$w"' EXIT
+deckdir=$r
+# a restart folder (V3_restart) holds no generator files: take them from the
+# sibling folder with the same deck
+if [ ! -f "$r/IPART" ]; then
+  for d in "$(dirname "$r")"/*/; do
+    if [ -f "$d/IPART" ] && cmp -s "$d/deck.txt" "$r/deck.txt"; then deckdir=${d%/}; break; fi
+  done
+fi
+(cd "$w" && $GEN < "$r/deck.txt" > gen.log 2>&1) || { fail "$label: generator failed: $(tail -1 "$w/gen.log")"; exit 0; }
+solver_ref=0; { ls "$r"/PART_* || [ -f "$r/EPART" ]; } >/dev/null 2>&1 && solver_ref=1
+genfiles=$GEN_FILES
+# in a solver folder RESTART is the solver's, not the generator's
+[ $solver_ref = 1 ] && genfiles=${GEN_FILES/RESTART/}
+bad=$(cmp_files "$deckdir" "$w" $genfiles)
+if [ -n "$bad" ]; then fail "$label: generator files differ:$bad"; exit 0; fi
+if [ $solver_ref = 0 ]; then
+  pass "$label (generator files identical)"; exit 0
+fi
+start=$(date +%s)
+if [ -f "$r/INDAT.stage1" ]; then
+  cp "$r/INDAT.stage1" "$w/INDAT"; chmod u+w "$w/INDAT"
+  (cd "$w" && $SOLVE > solve1.log 2>&1) || { fail "$label: solver stage 1 failed: $(tail -1 "$w/solve1.log")"; exit 0; }
+  cp "$r/INDAT" "$w/INDAT"
+fi
+(cd "$w" && $SOLVE > solve.log 2>&1) || { fail "$label: solver failed: $(tail -1 "$w/solve.log")"; exit 0; }
+files=$(cd "$r" && ls $SOLVER_FILES_GLOB 2>/dev/null)
+bad=$(cmp_files "$r" "$w" $files)
+n=$(echo $files | wc -w)
+if [ -n "$bad" ]; then
+  fail "$label: solver files differ:$bad"
+else
+  pass "$label ($n solver files identical, $(( $(date +%s) - start )) s)"
+fi

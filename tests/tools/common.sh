@@ -1,0 +1,20 @@
+# Shared helpers for the test scripts (sourced).
+REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+BIN=$REPO/build/bin
+REF=${SPHYSICS_REF:-$REPO/../shared/sphysics-ref}
+GEN_FILES="INDAT IPART matlabin gate obstacle wavemaker Floating_Bodies.txt Tsunami_Landslide.txt NORMALS.init RESTART"
+SOLVER_FILES_GLOB="PART_* DETPART_* VORT_* EPART DT ENERGY RESTART Floating_Bodies.RESTART MovingBodyHistory.out"
+tmpdir() { mktemp -d "${TMPDIR:-/tmp}/msph-test.XXXXXX"; }
+pass() { echo "PASS $*"; }
+fail() { echo "FAIL $*"; FAILED=1; }
+skip() { echo "SKIP $*"; }
+FAILED=0
+# cmp_files REFDIR TESTDIR FILE...: byte comparison; prints the differing names
+cmp_files() {
+  local r=$1 t=$2; shift 2; local bad=""
+  for f in "$@"; do
+    [ -e "$r/$f" ] || continue
+    cmp -s "$r/$f" "$t/$f" || bad="$bad $f"
+  done
+  echo "$bad"
+}
