@@ -17,10 +17,16 @@ FFLAGS   := -O2 -g -ffp-contract=off -fno-fast-math -Wall \
             -Wno-unused-dummy-argument -Wno-conversion
 OBJCOPY  := objcopy
 LD       := ld
+CC       := gcc
+CFLAGS   := -std=c11 -O2 -g -Wall -Wextra -ffp-contract=off -fno-fast-math
+PKGS     := gsl hdf5
 
 .PHONY: all deps run test reference clean legacy_f
 .SECONDARY:
 all: deps legacy_f
+
+# compare/ (msph-compare) brings its own rules; it adds itself to `all`.
+-include compare/compare.mk
 
 deps:
 	@tests/ensure_deps.sh

@@ -42,7 +42,7 @@ case_ ipart_short     "$base" 'IPART line 658: particle: missing' 'head -657 IPA
 case_ ipart_nonnumber "$base" 'IPART line 5: field 3 \(u\): not a number' 'sed -i "5s/^\(.\{32\}\).\{16\}/\1  0.0000000x+00/" IPART'
 case_ ipart_blank     "$base" 'IPART line 7: field 7 \(m\): blank' 'sed -i "7s/^\(.\{96\}\).*/\1/" IPART'
 case_ ipart_zero_rho  "$base" 'IPART line 9: field 5 \(rho\): density must be positive' 'sed -i "9s/^\(.\{64\}\).\{16\}/\1  0.00000000E+00/" IPART'
-case_ gate_missing    "$base" 'gate: gate: cannot open'         'rm gate'
+case_ gate_missing    "$base" 'SPHYSICS_2D: gate: cannot open'         'rm gate'
 case_ gate_active     "$base" 'gate line 1: object flag: 1: moving objects' 'echo "           1" > gate'
 case_ restart_missing "$base" 'RESTART: .*cannot open'          'sed -i "37s/.*/           1/" INDAT; rm -f RESTART'
 case_ restart_garbage "$base" 'RESTART line 1: itime, time, ngrab, dt: not in the layout' 'sed -i "37s/.*/           1/" INDAT; echo "hello restart" > RESTART'

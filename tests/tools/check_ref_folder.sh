@@ -26,6 +26,10 @@ genfiles=$GEN_FILES
 # in a solver folder RESTART is the solver's, not the generator's
 [ $solver_ref = 1 ] && genfiles=${GEN_FILES/RESTART/}
 bad=$(cmp_files "$deckdir" "$w" $genfiles)
+# the XZ precision answer (last deck question) must reach the solver
+want=$(grep -v '^[[:space:]]*$' "$r/deck.txt" | tail -1 | awk '{print ($1 == 2) ? 8 : 4}')
+got=$(awk 'NR==1 {print $1}' "$w/precision_kind.2D" 2>/dev/null)
+[ "$got" = "$want" ] || bad="$bad precision_kind.2D(kind=$got, deck says $want)"
 if [ -n "$bad" ]; then fail "$label: generator files differ:$bad"; exit 0; fi
 if [ $solver_ref = 0 ]; then
   pass "$label (generator files identical)"; exit 0

@@ -1,0 +1,42 @@
+      subroutine boundary_pressure_2D
+c     ------------------------------------------------------------------
+c     Density, pressure and mass of the boundary particles 1..nb
+c     (particle-generation.md 6.2).  Without correction rho = rho0.
+c     With the correction (rectangular fill, answer 1) a boundary
+c     particle inside the recalculated box of the LAST fill region
+c     (inclusive double comparisons) gets the hydrostatic density below
+c     that region's Z2.  Then p = B*((rho/rho0)**gamma - 1) and, with
+c     dr = dx*dz rounded to single, m = 0.5*rho*dr (Dalrymple) or
+c     rho*dr (Monaghan), all single.
+c     ------------------------------------------------------------------
+      include 'common_gen.2D'
+      integer i, ncorr
+      real dr, pdum, mdum
+      double precision x, z
+
+      dr = real(dx*dz, 4)
+      ncorr = 0
+      do i = 1, nb
+         up(i) = 0.
+         wp(i) = 0.
+         rhop(i) = rho0
+         x = xp(i)
+         z = zp(i)
+         if (i_initcond .eq. 2 .and. i_correct .eq. 1) then
+            if (x .ge. fX1 .and. x .le. fX2 .and.
+     &          z .ge. fZ1 .and. z .le. fZ2) then
+               call hydrostatic_2D(z, fZ2, rhop(i), pdum, mdum)
+               ncorr = ncorr + 1
+            endif
+         endif
+         pp(i) = B*((rhop(i)/rho0)**gamma - 1.)
+         if (IBC .eq. 1) then
+            pm(i) = rhop(i)*dr
+         else
+            pm(i) = 0.5*rhop(i)*dr
+         endif
+      end do
+      if (i_initcond .eq. 2 .and. i_correct .eq. 1)
+     &     write(6,*) ' boundary pressure corrected for ', ncorr,
+     &     ' particles'
+      end

@@ -1,0 +1,57 @@
+      subroutine gen_init
+c     ------------------------------------------------------------------
+c     Constants of the generator and a defined start state.
+c     ------------------------------------------------------------------
+      include 'common_gen.2D'
+
+      np = 0
+      nb = 0
+      nbf = 0
+      nbfm = 0
+      nfill = 0
+      dk_lineno = 0
+      dk_len = 0
+      dk_pos = 1
+      dk_trunc = .false.
+      dk_mode = 0
+      ln_alg = 0
+      ln_dbc = 0
+      ln_box = 0
+      ln_dxdz = 0
+      ln_per = 0
+      ln_cfg = 0
+      ln_fluid = 0
+      ln_coefh = 0
+      gen_line = 0
+      gen_item = 'particle generation'
+
+c     physical constants (Tait EoS, deck-format.md 5), all single
+      g = 9.81
+      rho0 = 1000.
+      gamma = 7.
+      expont = 1./gamma
+      pi = 4.*atan(1.)
+      eps = 0.5
+      TE0 = 0.
+      vly = 0.
+      dy = 0.d0
+
+c     answers that are not asked on every path
+      ndt_VerletPerform = 0
+      ndt_FilterPerform = 0
+      ndt_DBCPerform = 0
+      visc_wall = 0.
+      iTVD = 0
+      beta_lim = 0.
+      i_correct = 0
+      iopt_wall = 0
+      iopt_obst = 0
+      iopt_wavemaker = 0
+      iopt_gate = 0
+      iopt_FB = 0
+      iopt_RaichlenWedge = 0
+      fX1 = 0.d0
+      fX2 = 0.d0
+      fZ1 = 0.d0
+      fZ2 = 0.d0
+      end
