@@ -1,0 +1,30 @@
+/* report.h -- the report of msph-compare (docs/compare.md "Report"): one
+ * line per file (a column table for files that differ), the first
+ * difference in step order and, last, one verdict line; or the same as
+ * one JSON object.  Also gives the exit status of the comparison. */
+#ifndef MSPH_COMPARE_REPORT_H
+#define MSPH_COMPARE_REPORT_H
+
+#include <stdio.h>
+
+#include "diff.h"
+#include "source.h"
+
+typedef struct {
+    const char *mode;        /* "exact", "--ulp 1", ... */
+    const source *ref;       /* NULL when it could not be opened */
+    const source *test;
+    int xz;                  /* XZ kind used for the ULPs */
+    const char *notes;       /* general remarks, may be empty */
+    const diff_result *res;
+    int nres;
+    const char *fatal;       /* why nothing was compared, or NULL */
+    int verbose;             /* column tables for every numeric file */
+} report;
+
+/* the verdict line; returns the exit status 0 / 1 / 2 */
+int report_verdict(const report *rp, char *line, int linesz);
+void report_text(FILE *out, const report *rp);
+void report_json(FILE *out, const report *rp);
+
+#endif
