@@ -4,33 +4,35 @@ c     can run the single- or double-precision XZ build of it).
 c     Spec algorithm.md 14, file-formats.md 3 and 4.
       subroutine SPHYSICS_2D
       include 'common.2D'
-      integer iuDT, iuEN
+      integer iu
       real dt_used
 
-      iuDT = 21
-      iuEN = 22
+      iu = 21
       call getdata_2D
       nlost = 0
       E_acc = 0.
       D_acc = 0.
       visc_dt = 0.
 
-c     ENERGY is always created anew; DT is appended on a restart.
-      open(iuEN, file = 'ENERGY', status = 'replace')
-      call energy_2D(iuEN)
+c     ENERGY is always created anew; DT is appended to on a restart.
+c     (energy_2D and poute_2D append their records themselves.)
+      open(iu, file = 'ENERGY', status = 'replace')
+      close(iu)
+      call energy_2D
 
       call ini_divide_2D(1)
       call divide_2D(1, nbf, 1)
       call keep_list_2D(1)
 
       if (i_restartRun .eq. 1 .or. i_restartRun .eq. 3) then
-         open(iuDT, file = 'DT', status = 'unknown',
-     &        position = 'append')
+         open(iu, file = 'DT', status = 'unknown', position = 'append')
       else
-         open(iuDT, file = 'DT', status = 'replace')
-         write(iuDT, *) 'time dt1 dt2 dt_new'
+         open(iu, file = 'DT', status = 'replace')
+         write(iu, *) 'time dt1 dt2 dt_new'
       endif
-      open(25, file = 'MovingBodyHistory.out', status = 'replace')
+      close(iu)
+      open(iu, file = 'MovingBodyHistory.out', status = 'replace')
+      close(iu)
 
       write(6, *) 'In step:   time = ', time, ' itime = ', itime
       do while (time .lt. tmax)
@@ -54,7 +56,7 @@ c     ENERGY is always created anew; DT is appended on a restart.
 
          if (iSnapshot .eq. 1) then
             ngrab = ngrab + 1
-            call poute_2D(1, iuDT)
+            call poute_2D(1)
             open(26, file = 'RESTART', status = 'replace')
             write(26, '(i8,e16.8,i8,e16.8)') itime, time, ngrab, dt
             close(26)
@@ -62,19 +64,19 @@ c     ENERGY is always created anew; DT is appended on a restart.
 
          if (i_densityFilter .gt. 0 .and.
      &       mod(itime, ndt_FilterPerform) .eq. 0) then
-            if (ndump .gt. 0) call dump_state_2D('_prefilter')
+            if (ndump .gt. 0) call dump_state_2D(1)
             if (i_densityFilter .eq. 1) then
                call densityFilter_Shepard_2D
             else
                call densityFilter_MLS_2D
             endif
-            if (ndump .gt. 0) call dump_state_2D('_postfilter')
+            if (ndump .gt. 0) call dump_state_2D(2)
          else
-            if (ndump .gt. 0) call dump_state_2D('')
+            if (ndump .gt. 0) call dump_state_2D(0)
          endif
 
          if (E_acc .gt. out .or. time .eq. trec_ini) then
-            call energy_2D(iuEN)
+            call energy_2D
             E_acc = 0.
          else
             E_acc = E_acc + dt
@@ -84,14 +86,11 @@ c     ENERGY is always created anew; DT is appended on a restart.
          if (time .ge. t_sta_det .and. time .le. t_end_det .and.
      &       D_acc .ge. dtrec_det) then
             ngrabdet = ngrabdet + 1
-            call poute_2D(2, iuDT)
+            call poute_2D(2)
             D_acc = 0.
          endif
       enddo
 
-      call poute_2D(3, iuDT)
-      close(iuDT)
-      close(iuEN)
-      close(25)
+      call poute_2D(3)
       write(6, *) 'End: ', itime, ' steps, time = ', time
       end

@@ -1,11 +1,13 @@
 c     dump_state_2D -- debugging aid: if step itime is listed in
 c     MSPH_DUMP_STEPS, writes the particle state to
-c     dump_step<itime><suffix>.txt: index, x, z, u, w, rho, p and, for
+c     dump_step<itime><suffix>.txt, suffix '' (iwhich 0), '_prefilter'
+c     (1) or '_postfilter' (2): index, x, z, u, w, rho, p and, for
 c     fluid particles, the first-stage ax, az, drho/dt.
-      subroutine dump_state_2D(suffix)
+      subroutine dump_state_2D(iwhich)
       include 'common.2D'
-      character*(*) suffix
+      integer iwhich
       character*64 fname
+      character*12 suffix
       integer i, k, iwant
 
       iwant = 0
@@ -13,7 +15,11 @@ c     fluid particles, the first-stage ax, az, drho/dt.
          if (idump_steps(k) .eq. itime) iwant = 1
       enddo
       if (iwant .eq. 0) return
-      write(fname, '(a,i4.4,a,a)') 'dump_step', itime, suffix, '.txt'
+      suffix = ' '
+      if (iwhich .eq. 1) suffix = '_prefilter'
+      if (iwhich .eq. 2) suffix = '_postfilter'
+      write(fname, '(a,i4.4,a,a)') 'dump_step', itime, trim(suffix),
+     &     '.txt'
       open(24, file = fname, status = 'replace')
       write(24, '(a)') '# i x z u w rho p ax az drhodt'
       do i = 1, np

@@ -1,12 +1,13 @@
 c     energy_2D -- one ENERGY record: time, then kinetic, potential
 c     (g = 9.81, from z = 0) and thermal energy of the fluid particles,
 c     then the same three sums over the boundary particles
-c     nstart..nb.  Single-precision sums in index order.
+c     nstart..nb.  Single-precision sums in index order.  The record
+c     is appended to ENERGY (which SPHYSICS_2D creates empty at start),
+c     so that the routine is self-contained.
 c     Spec algorithm.md 17.16, file-formats.md 3.4.
-      subroutine energy_2D(iunit)
+      subroutine energy_2D
       include 'common.2D'
-      integer iunit
-      integer i
+      integer i, iunit
       real Ek_f, Ep_f, Et_f, Ek_b, Ep_b, Et_b, gg
 
       gg = 9.81
@@ -26,5 +27,8 @@ c     Spec algorithm.md 17.16, file-formats.md 3.4.
          Ep_f = Ep_f + gg*pm(i)*zp(i)
          Et_f = Et_f + TEp(i)*pm(i)
       enddo
+      iunit = 22
+      open(iunit, file = 'ENERGY', status = 'old', position = 'append')
       write(iunit, '(7e16.8)') time, Ek_f, Ep_f, Et_f, Ek_b, Ep_b, Et_b
+      close(iunit)
       end

@@ -6,7 +6,6 @@ c     Spec algorithm.md 2, 17.1; file-formats.md 2, 4.6.
       subroutine getdata_2D
       include 'common.2D'
       integer nl, i, iu
-      character*40 fpart
       real xmin_b, xmax_b, zmin_b
 
       iu = 11
@@ -98,14 +97,12 @@ c     ---- restart information and the particle file ----
       time = 0.
       if (i_restartRun .ne. 0) call read_restart_2D
       if (itime .gt. 0) then
-         write(fpart, '(a,i4.4)') 'PART_', ngrab
+         call read_particles_2D(ngrab)
       else
          itime = 0
          ngrab = 0
-         fpart = 'IPART'
+         call read_particles_2D(0)
       endif
-      write(6, *) 'Reading the particles from ', trim(fpart)
-      call read_particles_2D(fpart)
 
       do i = 1, np
          TEp(i) = 0.

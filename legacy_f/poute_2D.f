@@ -1,11 +1,12 @@
 c     poute_2D -- writes one particle snapshot: PART_<ngrab> (ikind 1),
 c     DETPART_<ngrabdet> (ikind 2) or EPART (ikind 3), np lines
-c     7E16.8 of x, z, u, w, rho, p, m; appends the DT line; rewrites
-c     Floating_Bodies.RESTART; with i_vort = 1 writes VORT_<ngrab> for
-c     PART snapshots.  Spec file-formats.md 3.1-3.3, 3.6.
-      subroutine poute_2D(ikind, iuDT)
+c     7E16.8 of x, z, u, w, rho, p, m; appends the DT line (DT is
+c     created by SPHYSICS_2D); rewrites Floating_Bodies.RESTART; with
+c     i_vort = 1 writes VORT_<ngrab> for PART snapshots.
+c     Spec file-formats.md 3.1-3.3, 3.6.
+      subroutine poute_2D(ikind)
       include 'common.2D'
-      integer ikind, iuDT
+      integer ikind
       integer i, iu
       character*40 fname
 
@@ -26,7 +27,9 @@ c     PART snapshots.  Spec file-formats.md 3.1-3.3, 3.6.
       enddo
       close(iu)
 
-      write(iuDT, *) time, dt1, dt2, dtnew
+      open(iu, file = 'DT', status = 'old', position = 'append')
+      write(iu, *) time, dt1, dt2, dtnew
+      close(iu)
 
       if (ikind .eq. 1 .and. i_vort .eq. 1) then
          write(fname, '(a,i4.4)') 'VORT_', ngrab
