@@ -1,9 +1,13 @@
 # Micro-SPH -- top-level build.  See README.md.
 #
-#   make            build everything into build/ (legacy_f programs, ...)
-#   make run        build, run the default case (inputs/dambreak.txt)
-#   make test       build and run the whole test suite
-#   make reference  regenerate the stored legacy outputs compare/reference/
+#   make                 build everything into build/
+#   make run             build, run the default case (inputs/dambreak.txt) with msph
+#   make test            build and run the whole test suite
+#   make reference       regenerate the stored legacy outputs compare/reference/
+#   make list-modules    the modules that exist in legacy_f and in src_c
+#   make hybrid PORTED="a b"   legacy_f with those modules from src_c
+#   make bench           legacy_f against msph on the default dam break
+#   make test-sanitize   the C tests under AddressSanitizer + UBSan
 #
 # Fidelity: no -ffast-math and no FMA contraction anywhere in code that must
 # reproduce the legacy bits (spec algorithm.md 16 item 8).
@@ -15,28 +19,38 @@ BIN      := $(BUILD)/bin
 FC       := gfortran
 FFLAGS   := -O2 -g -ffp-contract=off -fno-fast-math -Wall \
             -Wno-unused-dummy-argument -Wno-conversion
-OBJCOPY  := objcopy
-LD       := ld
 CC       := gcc
 CFLAGS   := -std=c11 -O2 -g -Wall -Wextra -ffp-contract=off -fno-fast-math
+CDEPFLAGS = -MMD -MP
+OBJCOPY  := objcopy
+LD       := ld
 PKGS     := gsl hdf5
 
-.PHONY: all deps run test reference clean legacy_f
-.SECONDARY:
-all: deps legacy_f
-
-# compare/ (msph-compare) brings its own rules; it adds itself to `all`.
--include compare/compare.mk
+.PHONY: all deps run test reference clean legacy_f list-modules hybrid \
+        hybrid-objects bench test-sanitize
+.SECONDARY: $(BUILD)/legacy_f/xz4/precision_kind.2D $(BUILD)/legacy_f/xz8/precision_kind.2D
+.SECONDEXPANSION:
+all: deps legacy_f $(BIN)/msph hybrid-objects
 
 deps:
 	@tests/ensure_deps.sh
 
+# Both XZ kinds in one program: the solver sources are compiled once per
+# kind; the kind-8 objects are merged into one relocatable object whose
+# global symbols get the suffix _xz8 (sub_2d_ -> sub_2d_xz8_, msph_solve ->
+# msph_solve_xz8), and the program picks one at run time from the run
+# folder's precision_kind.2D (link-time optimisation sections, which would
+# keep the old names, are dropped).  $(call xz8_merge,OBJECTS,TARGET)
+define xz8_merge
+	@mkdir -p $(dir $(2))
+	$(LD) -r -o $(2).tmp $(1)
+	$(OBJCOPY) -R '.gnu.lto_*' $(2).tmp
+	nm -g --defined-only $(2).tmp | awk 'NF==3 {s=$$3; if (s ~ /_$$/) print s, substr(s,1,length(s)-1) "_xz8_"; else print s, s "_xz8"}' > $(2).syms
+	$(OBJCOPY) --redefine-syms=$(2).syms $(2).tmp $(2)
+	rm -f $(2).tmp
+endef
+
 # ---------------------------------------------------------------- legacy_f
-# The solver sources are compiled twice, once per XZ kind (the kind_p of
-# precision_kind.2D).  The kind-8 objects are merged into one relocatable
-# object whose global symbols get the suffix _xz8 (objcopy), so that both
-# builds live in one program; the launcher legacy_f/launcher picks one at
-# run time from the run folder's precision_kind.2D.
 LF_SRC   := $(wildcard legacy_f/*.f)
 LF_INC   := legacy_f/common.2D
 LF_NAMES := $(notdir $(LF_SRC:.f=))
@@ -58,13 +72,8 @@ $(BUILD)/legacy_f/xz4/%.o: legacy_f/%.f $(LF_INC) $(BUILD)/legacy_f/xz4/precisio
 $(BUILD)/legacy_f/xz8/%.o: legacy_f/%.f $(LF_INC) $(BUILD)/legacy_f/xz8/precision_kind.2D
 	$(FC) $(FFLAGS) -I$(BUILD)/legacy_f/xz8 -Ilegacy_f -c "$<" -o "$@"
 
-# merge + rename: every global symbol S defined by the kind-8 build becomes
-# S_xz8 (Fortran name suffix: sub_2d_ -> sub_2d_xz8_).
 $(BUILD)/legacy_f/solver_xz8.o: $(LF8_OBJ)
-	$(LD) -r -o $@.tmp $(LF8_OBJ)
-	nm -g --defined-only $@.tmp | awk 'NF==3 {s=$$3; if (s ~ /_$$/) print s, substr(s,1,length(s)-1) "_xz8_"; else print s, s "_xz8"}' > $@.syms
-	$(OBJCOPY) --redefine-syms=$@.syms $@.tmp $@
-	rm -f $@.tmp
+	$(call xz8_merge,$(LF8_OBJ),$@)
 
 $(BUILD)/legacy_f/launcher.o: legacy_f/launcher/SPHYSICS_2D_main.f
 	@mkdir -p $(@D)
@@ -82,10 +91,107 @@ $(BIN)/SPHYSICSgen_2D: $(GEN_OBJ)
 	@mkdir -p $(@D)
 	$(FC) -o $@ $^
 
+# ---------------------------------------------------------------- C port
+# compat/*.c (but the kind-dependent state files) and src_c/gen/*.c are
+# compiled once; the solver modules src_c/*.c once per XZ kind.
+CINC       := -Icompat -Isrc_c -Isrc_c/gen
+COMPAT_XZ_SRC := compat/sph_state.c compat/common_state.c
+COMPAT_SRC := $(filter-out $(COMPAT_XZ_SRC),$(wildcard compat/*.c))
+COMPAT_OBJ := $(COMPAT_SRC:%.c=$(BUILD)/%.o)
+GENC_SRC   := $(wildcard src_c/gen/*.c)
+GENC_OBJ   := $(GENC_SRC:%.c=$(BUILD)/%.o)
+SC_SRC     := $(filter-out src_c/msph.c,$(wildcard src_c/*.c))
+SC_NAMES   := $(notdir $(SC_SRC:.c=))
+sc_obj      = $(SC_NAMES:%=$(BUILD)/src_c/xz$(1)/%.o) $(BUILD)/compat/xz$(1)/sph_state.o
+
+$(BUILD)/compat/%.o: compat/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(CDEPFLAGS) $(CINC) -c $< -o $@
+
+$(BUILD)/src_c/gen/%.o: src_c/gen/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(CDEPFLAGS) $(CINC) -c $< -o $@
+
+$(BUILD)/src_c/msph.o: src_c/msph.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(CDEPFLAGS) $(CINC) -c $< -o $@
+
+# kind-dependent C: src_c modules, compat state files, Fortran interop.
+# The solver modules are compiled with link-time optimisation information
+# as well as ordinary code (fat LTO objects): hybrid builds link the
+# ordinary code module by module; msph optimises each kind's modules
+# together (sc_lto below), which inlines the kernels and viscosities into
+# the pair loops.  LTO does not change the floating-point arithmetic.
+LTOFLAGS := -flto=auto -ffat-lto-objects
+define xz_rules
+$(BUILD)/src_c/xz$(1)/%.o: src_c/%.c
+	@mkdir -p $$(@D)
+	$(CC) $(CFLAGS) $(LTOFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(CINC) -c $$< -o $$@
+$(BUILD)/compat/xz$(1)/%.o: compat/%.c
+	@mkdir -p $$(@D)
+	$(CC) $(CFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(CINC) -c $$< -o $$@
+$(BUILD)/compat/fortran/xz$(1)/%.o: compat/fortran/%.c
+	@mkdir -p $$(@D)
+	$(CC) $(CFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(CINC) -c $$< -o $$@
+endef
+$(eval $(call xz_rules,4))
+$(eval $(call xz_rules,8))
+
+# one kind's solver modules optimised together into one ordinary object
+$(BUILD)/src_c/lto_xz%.o: $(SC_NAMES:%=$(BUILD)/src_c/xz$$*/%.o) $(BUILD)/compat/xz$$*/sph_state.o
+	$(CC) $(CFLAGS) -flto=auto -r -nostdlib -flinker-output=nolto-rel -o $@ $^
+
+$(BUILD)/src_c/solver_xz8.o: $(BUILD)/src_c/lto_xz8.o
+	$(call xz8_merge,$<,$@)
+
+$(BIN)/msph: $(BUILD)/src_c/msph.o $(BUILD)/src_c/lto_xz4.o $(BUILD)/src_c/solver_xz8.o $(GENC_OBJ) $(COMPAT_OBJ)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) -o $@ $^ -lm
+
+# ---------------------------------------------------------------- hybrid
+# A module is a legacy_f routine with a C twin of the same name in lower
+# case (viscosity_laminar+SPS_2D.f <-> viscosity_laminar_sps_2d.c).
+# make hybrid PORTED="a b" builds build/bin/SPHYSICS_2D_hybrid: legacy_f
+# with exactly those modules taken from src_c.  Each module's interop file
+# compat/fortran/<m>.c holds weak definitions in both directions (Fortran
+# calling C, C calling Fortran); the link keeps the ones the composition
+# needs (docs/porting.md).
+LF_PAIRS   := $(shell for f in $(LF_NAMES); do echo "$$f"; done | awk '{m = tolower($$0); gsub(/\+/, "_", m); print $$0 ":" m}')
+MODULES    := $(sort $(filter $(SC_NAMES),$(foreach p,$(LF_PAIRS),$(lastword $(subst :, ,$(p))))))
+PORTED     ?=
+BAD_PORTED := $(filter-out $(MODULES),$(PORTED))
+hy_fortran  = $(foreach p,$(LF_PAIRS),$(if $(filter $(lastword $(subst :, ,$(p))),$(PORTED)),,$(BUILD)/legacy_f/xz$(1)/$(firstword $(subst :, ,$(p))).o))
+hy_obj      = $(call hy_fortran,$(1)) $(PORTED:%=$(BUILD)/src_c/xz$(1)/%.o) \
+              $(MODULES:%=$(BUILD)/compat/fortran/xz$(1)/%.o) \
+              $(BUILD)/compat/xz$(1)/common_state.o $(BUILD)/compat/xz$(1)/sph_state.o
+
+HYBRID_NAME ?= SPHYSICS_2D_hybrid
+HY_DIR      = $(BUILD)/hybrid/$(HYBRID_NAME)
+
+list-modules:
+	@echo $(MODULES)
+
+# every object a hybrid can need, so that hybrids only link
+hybrid-objects: $(BUILD)/legacy_f/launcher.o $(LF4_OBJ) $(LF8_OBJ) $(call sc_obj,4) $(call sc_obj,8) \
+                $(foreach k,4 8,$(MODULES:%=$(BUILD)/compat/fortran/xz$(k)/%.o) $(BUILD)/compat/xz$(k)/common_state.o)
+
+hybrid: deps $(BUILD)/legacy_f/launcher.o $(call hy_obj,4) $(call hy_obj,8) $(COMPAT_OBJ)
+ifneq ($(BAD_PORTED),)
+	@echo "make hybrid: not a module: $(BAD_PORTED) (see make list-modules)" >&2; exit 2
+endif
+	$(call xz8_merge,$(call hy_obj,8),$(HY_DIR)/xz8.o)
+	@mkdir -p $(BIN)
+	$(FC) -fno-lto -o $(BIN)/$(HYBRID_NAME) $(BUILD)/legacy_f/launcher.o $(call hy_obj,4) $(HY_DIR)/xz8.o $(COMPAT_OBJ) -lm
+	@echo "built $(BIN)/$(HYBRID_NAME) with C modules: $(if $(PORTED),$(PORTED),none)"
+
+# ---------------------------------------------------------------- compare
+# compare/ (msph-compare) brings its own rules; it adds itself to `all`.
+-include compare/compare.mk
+
 # ---------------------------------------------------------------- running
 DECK ?= inputs/dambreak.txt
 run: all
-	@tests/tools/run_legacy.sh $(DECK) out/$(basename $(notdir $(DECK)))_legacy_f
+	@tests/tools/run_msph.sh $(DECK) out/$(basename $(notdir $(DECK)))
 
 test: all
 	@tests/run_tests.sh
@@ -93,5 +199,13 @@ test: all
 reference: all
 	@tests/tools/make_reference.sh
 
+bench: all
+	@tests/tools/bench.sh
+
+test-sanitize: deps
+	@tests/tools/sanitize.sh
+
 clean:
 	rm -rf $(BUILD)
+
+-include $(wildcard $(BUILD)/*/*.d $(BUILD)/*/*/*.d $(BUILD)/*/*/*/*.d)

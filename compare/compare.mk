@@ -15,8 +15,10 @@ msph-compare: $(BIN)/msph-compare
 
 $(BUILD)/compare/%.o: compare/%.c $(CMP_HDR) compare/compare.mk | deps
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(CMP_CFLAGS) -c $< -o $@
+	$(CC) $(CFLAGS) $(CMP_CFLAGS) -Icompat -c $< -o $@
 
-$(BIN)/msph-compare: $(CMP_OBJ)
+# the gfortran layouts come from compat/ (one implementation for msph,
+# the generator port and msph-compare)
+$(BIN)/msph-compare: $(CMP_OBJ) $(BUILD)/compat/fortran_format.o
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -o $@ $^ $(CMP_LIBS) -lm

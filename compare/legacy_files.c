@@ -7,6 +7,8 @@
 
 #include "legacy_files.h"
 
+#include "fortran_format.h"
+
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
@@ -271,89 +273,15 @@ float lf_to_float(double v)
 
 /* ------------------------------------------------------------ writers */
 
-static void rjust(char *out, const char *s, int w)
-{
-    int n = (int)strlen(s);
-    if (n > w) { /* Fortran fills a too narrow field with asterisks */
-        memset(out, '*', w);
-    } else {
-        memset(out, ' ', w - n);
-        memcpy(out + w - n, s, n);
-    }
-    out[w] = '\0';
-}
-
+/* the field writers are compat/fortran_format's (gfortran's layouts) */
 void lf_fmt_e16_8(double v, char out[17])
 {
-    char body[40];
-    if (isnan(v)) {
-        rjust(out, "NaN", 16);
-        return;
-    }
-    if (isinf(v)) {
-        rjust(out, v < 0 ? "-Infinity" : "Infinity", 16);
-        return;
-    }
-    const char *sign = signbit(v) ? "-" : "";
-    if (v == 0) {
-        snprintf(body, sizeof body, "%s0.00000000E+00", sign);
-    } else {
-        char m[40], dig[9];
-        snprintf(m, sizeof m, "%.7e", fabs(v)); /* d.ddddddde+XX */
-        dig[0] = m[0];
-        memcpy(dig + 1, m + 2, 7);
-        dig[8] = '\0';
-        int e = atoi(m + 10) + 1; /* 0.dddddddd x 10^e */
-        int ae = e < 0 ? -e : e;
-        char es = e < 0 ? '-' : '+';
-        if (ae <= 99)
-            snprintf(body, sizeof body, "%s0.%sE%c%02d", sign, dig, es, ae);
-        else
-            snprintf(body, sizeof body, "%s0.%s%c%03d", sign, dig, es, ae);
-    }
-    rjust(out, body, 16);
+    fort_e16_8(v, out);
 }
 
 void lf_fmt_list_real4(double v, char out[18])
 {
-    char body[48], field[20];
-    out[0] = ' ';
-    if (isnan(v) || isinf(v)) {
-        rjust(out + 1, isnan(v) ? "NaN" : (v < 0 ? "-Infinity" : "Infinity"),
-              16);
-        return;
-    }
-    const char *sign = signbit(v) ? "-" : "";
-    char m[40], dig[10];
-    snprintf(m, sizeof m, "%.8e", fabs(v)); /* d.dddddddde+XX */
-    dig[0] = m[0];
-    memcpy(dig + 1, m + 2, 8);
-    dig[9] = '\0';
-    int x = atoi(m + 11);
-    if (v == 0)
-        x = 0;
-    if (v == 0 || (x >= -1 && x <= 8)) {
-        /* fixed form: 9 significant digits, right-justified in 12, then
-         * 4 blanks */
-        char num[24];
-        if (x == -1) {
-            snprintf(num, sizeof num, "0.%s", dig);
-        } else {
-            memcpy(num, dig, x + 1);
-            num[x + 1] = '.';
-            memcpy(num + x + 2, dig + x + 1, 8 - x);
-            num[x + 2 + 8 - x] = '\0';
-        }
-        snprintf(body, sizeof body, "%s%s", sign, num);
-        rjust(field, body, 12);
-        memcpy(out + 1, field, 12);
-        memcpy(out + 13, "    ", 5);
-    } else {
-        int ax = x < 0 ? -x : x;
-        snprintf(body, sizeof body, ax <= 99 ? "%s%c.%sE%c%02d" : "%s%c.%sE%c%03d",
-                 sign, dig[0], dig + 1, x < 0 ? '-' : '+', ax);
-        rjust(out + 1, body, 16);
-    }
+    fort_list_real4(lf_to_float(v), out);
 }
 
 /* I8 of an integer-valued table entry; -1 if the value is not one */
@@ -362,9 +290,7 @@ static int fmt_i8(double v, char out[9])
     if (!(v == floor(v)) || fabs(v) > 99999999.0) {
         return -1;
     }
-    char s[32];
-    snprintf(s, sizeof s, "%ld", (long)v);
-    rjust(out, s, 8);
+    fort_i8((long)v, out);
     return 0;
 }
 

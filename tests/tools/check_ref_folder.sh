@@ -3,14 +3,14 @@
 # Runs the generator on REFDIR/deck.txt in a fresh folder, compares every
 # generator file stored in REFDIR byte for byte, then (if REFDIR holds
 # solver outputs) runs the solver there and compares every stored solver
-# file.  The programs are $GEN (fed the deck on stdin) and $SOLVE (run in
+# file.  The programs are $GEN (see run_gen in common.sh) and $SOLVE (run in
 # the folder), by default legacy_f's.  V3_restart-style folders
 # (INDAT.stage1 present) are run in two stages.  Prints one PASS/FAIL line.
 set -u
 . "$(dirname "$0")/common.sh"
 GEN=${GEN:-$BIN/SPHYSICSgen_2D}
 SOLVE=${SOLVE:-$BIN/SPHYSICS_2D}
-r=$1; label=${2:-$(basename "$r")}
+r=$1; label=${LABEL_PREFIX:-}${2:-$(basename "$r")}
 w=$(tmpdir); trap 'rm -rf "$w"' EXIT
 deckdir=$r
 # a restart folder (V3_restart) holds no generator files: take them from the
@@ -20,7 +20,7 @@ if [ ! -f "$r/IPART" ]; then
     if [ -f "$d/IPART" ] && cmp -s "$d/deck.txt" "$r/deck.txt"; then deckdir=${d%/}; break; fi
   done
 fi
-(cd "$w" && $GEN < "$r/deck.txt" > gen.log 2>&1) || { fail "$label: generator failed: $(tail -1 "$w/gen.log")"; exit 0; }
+(cd "$w" && run_gen "$r/deck.txt" > gen.log 2>&1) || { fail "$label: generator failed: $(tail -1 "$w/gen.log")"; exit 0; }
 solver_ref=0; { ls "$r"/PART_* || [ -f "$r/EPART" ]; } >/dev/null 2>&1 && solver_ref=1
 genfiles=$GEN_FILES
 # in a solver folder RESTART is the solver's, not the generator's

@@ -1,6 +1,6 @@
 # Shared helpers for the test scripts (sourced).
 REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-BIN=$REPO/build/bin
+BIN=${MSPH_BIN:-$REPO/build/bin}   # MSPH_BIN: test other builds (make test-sanitize)
 REF=${SPHYSICS_REF:-$REPO/../shared/sphysics-ref}
 GEN_FILES="INDAT IPART matlabin gate obstacle wavemaker Floating_Bodies.txt Tsunami_Landslide.txt NORMALS.init RESTART"
 SOLVER_FILES_GLOB="PART_* DETPART_* VORT_* EPART DT ENERGY RESTART Floating_Bodies.RESTART MovingBodyHistory.out"
@@ -17,4 +17,10 @@ cmp_files() {
     cmp -s "$r/$f" "$t/$f" || bad="$bad $f"
   done
   echo "$bad"
+}
+# run_gen DECK: the generator of the program under test on DECK, in the
+# current folder: legacy_f's reads the deck on stdin; with
+# GEN_TAKES_PATH=1 (msph gen) the deck path is an argument
+run_gen() {
+  if [ "${GEN_TAKES_PATH:-0}" = 1 ]; then $GEN "$1"; else $GEN < "$1"; fi
 }

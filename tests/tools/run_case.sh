@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # run_case.sh DECK DIR -- runs a deck in DIR (created, emptied first):
-# generator ($GEN, deck on stdin) then solver ($SOLVE, in DIR); by default
+# generator ($GEN, see run_gen in common.sh) then solver ($SOLVE, in DIR); by default
 # legacy_f's programs.  A deck whose name contains "restart" is run in two
 # stages, as a user restarts a run: stage 1 to half of tmax (INDAT line 31),
 # then INDAT line 37 set to 1 (restart from RESTART) and run to tmax.
@@ -10,7 +10,7 @@ GEN=${GEN:-$BIN/SPHYSICSgen_2D}
 SOLVE=${SOLVE:-$BIN/SPHYSICS_2D}
 deck=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); dir=$2
 rm -rf "$dir"; mkdir -p "$dir"; cd "$dir"
-$GEN < "$deck" > gen.log 2>&1 || { echo "run_case: generator failed on $deck:" >&2; tail -3 gen.log >&2; exit 1; }
+run_gen "$deck" > gen.log 2>&1 || { echo "run_case: generator failed on $deck:" >&2; tail -3 gen.log >&2; exit 1; }
 if [[ $(basename "$deck") == *restart* ]]; then
   cp INDAT INDAT.generated
   half=$(awk 'NR==31 {printf "%.9g", $1/2}' INDAT.generated)

@@ -1,0 +1,23 @@
+/* forces_2d.c -- Fortran interop of forces_2D (legacy_f/forces_2D.f,
+ * src_c/forces_2d.c). Two weak definitions, of which a hybrid build keeps the
+ * one it needs: the Fortran symbol forces_2d_ calling the C twin (used when the
+ * module is ported: the Fortran object is not linked), and the C function
+ * forces_2d calling the Fortran routine (used when the module stays in Fortran:
+ * the C object is not linked).  See docs/porting.md. */
+#include "forces_2d.h"
+#include "common_state.h"
+#include "fortran_names.h"
+
+void FORTRAN_NAME(forces_2d)(void);
+
+__attribute__((weak)) void FORTRAN_NAME(forces_2d)(void)
+{
+    msph_common_check(forces_2d(msph_common_state()));
+}
+
+__attribute__((weak)) int forces_2d(struct sph_state *s)
+{
+    (void)s;
+    FORTRAN_NAME(forces_2d)();
+    return MSPH_OK;
+}

@@ -1,0 +1,23 @@
+/* variable_time_step_2d.c -- Fortran interop of variable_time_step_2D
+ * (legacy_f/variable_time_step_2D.f, src_c/variable_time_step_2d.c). Two weak
+ * definitions, of which a hybrid build keeps the one it needs: the Fortran
+ * symbol variable_time_step_2d_ calling the C twin (used when the module is
+ * ported: the Fortran object is not linked), and the C function
+ * variable_time_step_2d calling the Fortran routine (used when the module stays
+ * in Fortran: the C object is not linked).  See docs/porting.md. */
+#include "variable_time_step_2d.h"
+#include "common_state.h"
+#include "fortran_names.h"
+
+void FORTRAN_NAME(variable_time_step_2d)(void);
+
+__attribute__((weak)) void FORTRAN_NAME(variable_time_step_2d)(void)
+{
+    variable_time_step_2d(msph_common_state());
+}
+
+__attribute__((weak)) void variable_time_step_2d(struct sph_state *s)
+{
+    (void)s;
+    FORTRAN_NAME(variable_time_step_2d)();
+}

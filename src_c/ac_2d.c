@@ -1,0 +1,38 @@
+/* ac_2d.c -- prepares p/rho^2 and zeroes the sums, visits every pair
+ * (cell_pairs_2d) and stores the rates (spec algorithm.md 5.3, 5.6, 17.4,
+ * 17.10 first paragraph; twin of legacy_f/ac_2D.f). */
+#include "ac_2d.h"
+
+#include "ac_prepare_2d.h"
+#include "cell_pairs_2d.h"
+
+void ac_2d(struct sph_state *s)
+{
+    const struct sph_indat_i *ii = s->ii;
+    int nstart = s->ci->nstart, np = ii->np;
+    for (int i = ii->nbfm + 1; i <= ii->nb; i++)
+        ac_prepare_2d(s, i);
+    for (int i = nstart; i <= np; i++) {
+        ac_prepare_2d(s, i);
+        s->dudx[i] = 0.0f;
+        s->dudz[i] = 0.0f;
+        s->dwdx[i] = 0.0f;
+        s->dwdz[i] = 0.0f;
+        if (s->si->iSnapshot == 1 && ii->i_vort == 1) {
+            s->vort_a[i] = 0.0f;
+            s->vort_b[i] = 0.0f;
+        }
+    }
+
+    cell_pairs_2d(s, 1);
+
+    float eps = s->ir->eps;
+    for (int i = nstart; i <= np; i++) {
+        s->udot[i] = s->ax[i];
+        s->wdot[i] = s->az[i];
+        s->rdot[i] = s->ar[i];
+        s->ux[i] = eps * s->xcor[i];
+        s->wx[i] = eps * s->zcor[i];
+        s->TEdot[i] = s->aTE[i];
+    }
+}

@@ -1,0 +1,12 @@
+/* cell_pairs_2d.h -- visits the neighbour pairs of the cell lists in the
+ * legacy order, which fixes the summation order and so the bits (twin of
+ * legacy_f/cell_pairs_2D.f; spec algorithm.md 5.2, 12). */
+#ifndef CELL_PAIRS_2D_H
+#define CELL_PAIRS_2D_H
+
+#include "sph_state.h"
+
+/* iwhat: 1 force evaluation, 2 Shepard filter, 3 and 4 the MLS passes */
+void cell_pairs_2d(struct sph_state *s, int iwhat);
+
+#endif

@@ -1,0 +1,75 @@
+/* cell_visit.h -- the two ways of visiting the pairs of the cell lists
+ * (spec algorithm.md 5.2 items 5-6, 17.5 steps 1-2, 17.9), written once
+ * and shared by every pair loop: the force evaluation with either
+ * boundary treatment and the two density filters.  The interaction is a
+ * pair function (pair_dalrymple_2d, pair_monaghan_2d, pair_shepard_2d,
+ * ...); these helpers and the pair functions are always inlined (a GCC
+ * attribute), so that each neighbour-cell / same-cell module compiles to one
+ * loop with the interaction in it: the hot path of the solver, where a call
+ * per pair would cost more than the port gains over legacy_f. */
+#ifndef CELL_VISIT_H
+#define CELL_VISIT_H
+
+#include "periodicitycorrection_2d.h"
+#include "sph_state.h"
+
+typedef void (*sph_pair_fn)(struct sph_state *s, int i, int j, xz_t drx,
+                            xz_t drz, float rr2);
+
+/* neighbour-cell visit: every particle of kind kind_p1 in cell j1 against
+ * every particle of kinds ini_kind_p2..2 in cell j2, in list order; the
+ * x-periodic correction uses the column flag lx2 */
+static inline __attribute__((always_inline)) void
+visit_neighbour_cells(struct sph_state *s, int j1, int j2, int kind_p1,
+                      int ini_kind_p2, int lx2, sph_pair_fn pair)
+{
+    int periodic = s->ii->i_periodicOBs[0] == 1;
+    float fourh2 = s->cr->fourh2;
+    const int *list1 = sph_cell_list(s, j1, kind_p1);
+    int n1 = *sph_nc(s, j1, kind_p1);
+    for (int kind_p2 = ini_kind_p2; kind_p2 <= 2; kind_p2++) {
+        int n2 = *sph_nc(s, j2, kind_p2);
+        if (n2 == 0)
+            continue;
+        const int *list2 = sph_cell_list(s, j2, kind_p2);
+        for (int ii = 1; ii <= n1; ii++) {
+            int i = list1[ii];
+            for (int jj = 1; jj <= n2; jj++) {
+                int j = list2[jj];
+                xz_t drx = s->xp[i] - s->xp[j];
+                xz_t drz = s->zp[i] - s->zp[j];
+                if (periodic)
+                    periodicitycorrection_2d(s, i, j, &drx, lx2);
+                float rr2 = (float)(drx * drx + drz * drz);
+                if (rr2 < fourh2 && rr2 > 1.e-18f)
+                    pair(s, i, j, drx, drz, rr2);
+            }
+        }
+    }
+}
+
+/* same-cell visit of cell j1: kind_p1 = 1 gives every boundary-fluid pair,
+ * kind_p1 = 2 every fluid pair with j after i in the list; no periodic
+ * correction */
+static inline __attribute__((always_inline)) void
+visit_same_cell(struct sph_state *s, int j1, int kind_p1, sph_pair_fn pair)
+{
+    float fourh2 = s->cr->fourh2;
+    const int *list1 = sph_cell_list(s, j1, kind_p1);
+    const int *list2 = sph_cell_list(s, j1, 2);
+    int n1 = *sph_nc(s, j1, kind_p1);
+    int n2 = *sph_nc(s, j1, 2);
+    for (int ii = 1; ii <= n1; ii++) {
+        int i = list1[ii];
+        for (int jj = kind_p1 == 1 ? 1 : ii + 1; jj <= n2; jj++) {
+            int j = list2[jj];
+            xz_t drx = s->xp[i] - s->xp[j];
+            xz_t drz = s->zp[i] - s->zp[j];
+            float rr2 = (float)(drx * drx + drz * drz);
+            if (rr2 < fourh2 && rr2 > 1.e-18f)
+                pair(s, i, j, drx, drz, rr2);
+        }
+    }
+}
+
+#endif

@@ -1,0 +1,89 @@
+/* check_limits_2d.c -- fluid particles beyond the container are wrapped
+ * (x-periodic, above the floor) or parked at (xtrash, 0) with zero
+ * velocity and excluded from then on; the number of cell rows grows to
+ * cover the highest fluid particle or returns to its initial value (spec
+ * algorithm.md 11, 12, 17.15; twin of legacy_f/check_limits_2D.f). */
+#include "check_limits_2d.h"
+
+#include <stdio.h>
+
+#include "check_limits_wrap_2d.h"
+
+int check_limits_2d(struct sph_state *s)
+{
+    const struct sph_indat_i *ii = s->ii;
+    const struct sph_grid_r *gr0 = s->gr;
+    int periodic = ii->i_periodicOBs[0] == 1;
+    float zmax_fluid = 0.0f;
+    int ilost = 0;
+    for (int i = ii->nb + 1; i <= ii->np; i++) {
+        if (s->zp[i] > zmax_fluid)
+            zmax_fluid = (float)s->zp[i];
+        if (s->iflag[i] != 1)
+            continue;
+        if (s->xp[i] > gr0->xmax_container || s->xp[i] < gr0->xmin_container ||
+            s->zp[i] < gr0->zmin_container) {
+            if (periodic && s->zp[i] > gr0->zmin_container) {
+                check_limits_wrap_2d(s, i);
+            } else {
+                ilost++;
+                s->si->nlost++;
+                printf(" Particle out of limits: %8d last X position: %16.8E"
+                       " last Z-position: %16.8E\n",
+                       i, (double)s->xp[i], (double)s->zp[i]);
+                printf(" Number %8d time %16.8E\n", s->si->nlost,
+                       (double)s->sr->time);
+                s->iflag[i] = 0;
+                s->xp[i] = gr0->xtrash;
+                s->zp[i] = gr0->ztrash;
+                s->up[i] = 0.0f;
+                s->wp[i] = 0.0f;
+                s->um1[i] = 0.0f;
+                s->uo[i] = 0.0f;
+                s->wm1[i] = 0.0f;
+                s->wo[i] = 0.0f;
+            }
+        }
+    }
+    if (periodic) {
+        for (int i = ii->nbf + 1; i <= ii->nb; i++) {
+            if (s->zp[i] > zmax_fluid)
+                zmax_fluid = (float)s->zp[i];
+            if (s->xp[i] > gr0->xmax_container ||
+                s->xp[i] < gr0->xmin_container)
+                check_limits_wrap_2d(s, i);
+        }
+    }
+
+    struct sph_grid_i *gi = s->gi;
+    struct sph_grid_r *gr = s->gr;
+    float dz_top = zmax_fluid - gr->zcontrol;
+    if (dz_top > 0.0f) {
+        int kk = (int)(dz_top * s->cr->one_over_2h) + 1;
+        gr->zmax = gr->zcontrol + s->cr->two_h * (float)kk;
+        gi->ncz = (int)((gr->zmax - gr->zmin) * s->cr->one_over_2h) + 1;
+        gi->nct = gi->ncx * gi->ncz;
+        int st = sph_cells_reserve(s, gi->nct, s->nplink);
+        if (st != MSPH_OK)
+            return msph_error_set(&s->err, MSPH_ERUN, NULL, 0, "cells",
+                                  "the cell grid grew to %d cells, over the "
+                                  "limit of %d (fluid far above the "
+                                  "container)",
+                                  gi->nct, s->nct_cap);
+        for (int c = gi->nct_ini + 1; c <= gi->nct; c++)
+            *sph_nc(s, c, 1) = 0;
+    } else {
+        gr->zmax = gr->zcontrol;
+        gi->nct = gi->nct_ini;
+        gi->ncz = gi->ncz_ini;
+    }
+    if (ilost >= 100)
+        return msph_error_set(&s->err, MSPH_ERUN, NULL, 0, "particles",
+                              "%d particles left the domain in one step "
+                              "(limit 100); stopping at time %g",
+                              ilost, (double)s->sr->time);
+    if (gi->ncz < 1)
+        return msph_error_set(&s->err, MSPH_ERUN, NULL, 0, "cells",
+                              "no cell rows left (ncz < 1)");
+    return MSPH_OK;
+}

@@ -1,0 +1,45 @@
+/* densityfilter_mls_2d.c -- first-order moving-least-squares density:
+ * moment matrix (pass 1), its inverse's first column (lu_decomposition_2d),
+ * corrected density (pass 2); the volumes are not refreshed afterwards
+ * (legacy behaviour) (spec algorithm.md 8, 17.14 steps 1-5; twin of
+ * legacy_f/densityFilter_MLS_2D.f). */
+#include "densityfilter_mls_2d.h"
+
+#include "cell_pairs_2d.h"
+#include "eos_update.h"
+#include "lu_decomposition_2d.h"
+
+int densityfilter_mls_2d(struct sph_state *s)
+{
+    int nb = s->ii->nb, np = s->ii->np;
+    float adh = s->cr->adh;
+    for (int i = nb + 1; i <= np; i++) {
+        s->pVol[i] = s->pm[i] / s->rhop[i];
+        for (int k = 0; k < 6; k++)
+            s->A_MLS[6 * i + k] = 0.0f;
+        s->rhop_sum[i] = 0.0f;
+    }
+
+    cell_pairs_2d(s, 3);
+
+    for (int i = nb + 1; i <= np; i++) {
+        float *a = &s->A_MLS[6 * i];
+        a[0] = a[0] + adh * s->pm[i] / s->rhop[i];
+        float a11 = a[0];
+        float amat[3][3] = {
+            {a[0], a[1], a[2]}, {a[1], a[3], a[4]}, {a[2], a[4], a[5]}};
+        int st = lu_decomposition_2d(s, amat, a11, i, &s->beta0_MLS[i],
+                                     &s->beta1x_MLS[i], &s->beta1z_MLS[i]);
+        if (st != MSPH_OK)
+            return st;
+    }
+
+    cell_pairs_2d(s, 4);
+
+    for (int i = nb + 1; i <= np; i++) {
+        s->rhop_sum[i] = s->rhop_sum[i] + s->beta0_MLS[i] * adh * s->pm[i];
+        s->rhop[i] = s->rhop_sum[i];
+        eos_update(s, i);
+    }
+    return MSPH_OK;
+}

@@ -1,0 +1,43 @@
+/* boundary_pressure_2d.c -- density, pressure and mass of the boundary
+ * particles 1..nb (legacy_f/gen/boundary_pressure_2D.f; spec
+ * particle-generation.md 6.2).  Without correction rho = rho0.  With the
+ * correction (rectangular fill, answer 1) a boundary particle inside the
+ * recalculated box of the LAST fill region (inclusive double
+ * comparisons) gets the hydrostatic density below that region's Z2.  Then
+ * p = B*((rho/rho0)**gamma - 1) and, with dr = dx*dz rounded to single,
+ * m = 0.5*rho*dr (Dalrymple) or rho*dr (Monaghan), all single. */
+#include <math.h>
+
+#include "gen_msg.h"
+#include "gen_particles.h"
+
+void boundary_pressure_2d(struct gen_state *g)
+{
+    int i, ncorr;
+    float dr, pdum, mdum;
+    double x, z;
+
+    dr = (float)(g->dx * g->dz);
+    ncorr = 0;
+    for (i = 1; i <= g->nb; i++) {
+        g->up[i] = 0.f;
+        g->wp[i] = 0.f;
+        g->rhop[i] = g->rho0;
+        x = g->xp[i];
+        z = g->zp[i];
+        if (g->i_initcond == 2 && g->i_correct == 1) {
+            if (x >= g->fX1 && x <= g->fX2 && z >= g->fZ1 && z <= g->fZ2) {
+                hydrostatic_2d(g, z, g->fZ2, &g->rhop[i], &pdum, &mdum);
+                ncorr = ncorr + 1;
+            }
+        }
+        g->pp[i] = g->B * (powf(g->rhop[i] / g->rho0, g->gamma) - 1.f);
+        if (g->IBC == 1)
+            g->pm[i] = g->rhop[i] * dr;
+        else
+            g->pm[i] = 0.5f * g->rhop[i] * dr;
+    }
+    if (g->i_initcond == 2 && g->i_correct == 1)
+        gen_log_list(g, "cic", " boundary pressure corrected for ", ncorr,
+                     " particles");
+}

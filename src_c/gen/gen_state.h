@@ -1,0 +1,99 @@
+/* gen_state.h -- the shared state of the C generator.  struct gen_state
+ * mirrors the COMMON blocks of legacy_f/gen/common_gen.2D, block by block
+ * and with the same names and floating-point types (spec
+ * particle-generation.md 1: positions, dx, dz and the fill-box limits
+ * double, almost everything else single).  It is passed explicitly to
+ * every module.
+ *
+ * Differences from the COMMON blocks:
+ *   - the particle arrays grow as particles are added (add_particle):
+ *     there is no npar_max / nb_lim limit; they are indexed 1..np like
+ *     the Fortran arrays (element 0 is allocated and unused), so that
+ *     particle numbers, the neighbour links iprev/inext and the sort of
+ *     check_position_2d keep their Fortran values;
+ *   - the deck reader state (/deck_c/, /deck_d/, ...) is an ld_reader
+ *     (compat/list_directed.h); its results are 0-based (rd.vi[0] is the
+ *     Fortran dk_vi(1));
+ *   - the run context: the deck path (messages), the log and the error
+ *     record. */
+#ifndef MSPH_GEN_STATE_H
+#define MSPH_GEN_STATE_H
+
+#include <stdint.h>
+#include <stdio.h>
+
+#include "list_directed.h"
+#include "msph_error.h"
+
+struct gen_state {
+    /* /part_d/, /part_r/: particles in IPART order (boundary 1..nb, then
+     * fluid), index 1..np */
+    double *xp, *zp;
+    float *up, *wp, *rhop, *pp, *pm;
+    /* /part_mon/: Monaghan neighbour links (1..np) and normals (1..nb) */
+    float *xnb, *znb;
+    int *iprev, *inext;
+    /* /work_pc/: work arrays of the position check (1..np) */
+    int64_t *ckey;
+    int *cidx;
+    int cap; /* allocated length of the particle arrays, minus 1 */
+
+    /* /counts/ */
+    int np, nb, nbf, nbfm;
+
+    /* /geom_d/ */
+    double dx, dy, dz, fX1, fX2, fZ1, fZ2;
+
+    /* /answers_i/ */
+    int i_restartRun, i_kernel, i_algorithm, ndt_VerletPerform;
+    int i_densityFilter, ndt_FilterPerform, i_kernelcorrection;
+    int i_viscos, i_vort, i_EoS, IBC, ndt_DBCPerform;
+    int i_geometry, lattice, i_periodicOBs[3]; /* [0..2] = (1..3) */
+    int iopt_wall, iopt_obst, iopt_wavemaker, iopt_gate;
+    int iopt_FB, iopt_RaichlenWedge, i_initcond, i_correct;
+    int ivar_dt, iRiemannSolver, iTVD, i_compile_opt;
+    int i_Precision, nfill, ncx, ncz, k0r;
+
+    /* /answers_r/ */
+    float viscos_val, h_SWL, coef, TE0, visc_wall;
+    float vlx, vly, vlz, beta_deg, beta, tan_beta;
+    float tmax, out, trec_ini, dtrec_det, t_sta_det, t_end_det;
+    float dt, CFL_number, coefficient, beta_lim, h;
+    float B, gamma, expont, rho0, g, pi, eps, vnorm_mass;
+
+    /* /deck_lines/ */
+    int ln_alg, ln_dbc, ln_box, ln_dxdz, ln_per, ln_cfg;
+    int ln_fluid, ln_coefh, gen_line;
+
+    /* /deck_c/ (gen_item) and the deck reader */
+    char gen_item[64];
+    ld_reader rd;
+
+    /* run context */
+    const char *deck;   /* the deck path as given (messages) */
+    const char *outdir; /* folder of the output files */
+    FILE *log;          /* prompts and diagnostics, may be NULL */
+    msph_error *err;    /* the error record of the run */
+};
+
+/* returns the status of expr from the calling function unless MSPH_OK */
+#define GEN_TRY(expr)                                                          \
+    do {                                                                       \
+        int gen_rc_ = (expr);                                                  \
+        if (gen_rc_ != MSPH_OK)                                                \
+            return gen_rc_;                                                    \
+    } while (0)
+
+/* gen_init.c: constants of the generator and a defined start state (no
+ * particles); the deck text is not copied */
+void gen_init(struct gen_state *g, const char *deck, const char *text,
+              long size, FILE *log, msph_error *err);
+
+/* frees the particle and work arrays */
+void gen_free(struct gen_state *g);
+
+/* add_particle.c: appends particle np+1 at (x, z) with zero velocity,
+ * rho0, p = m = 0 and self links; MSPH_ENOMEM when memory runs out */
+int add_particle(struct gen_state *g, double x, double z);
+
+#endif

@@ -1,0 +1,14 @@
+/* kernel_cubic_2d.h -- cubic spline kernel W and grad_i W of one pair,
+ * truncated at q = 2 (twin of legacy_f/kernel_cubic_2D.f; spec algorithm.md
+ * 3, 17.2). */
+#ifndef KERNEL_CUBIC_2D_H
+#define KERNEL_CUBIC_2D_H
+
+#include "sph_state.h"
+
+/* in: separation (drx, drz) = x_i - x_j and its square rr2; out: frx, frz,
+ * wab (the constants are those set by getdata_2d) */
+void kernel_cubic_2d(const struct sph_state *s, xz_t drx, xz_t drz, float rr2,
+                     float *frx, float *frz, float *wab);
+
+#endif

@@ -1,0 +1,168 @@
+/* msph.c -- the msph program: `msph gen DECK`, `msph solve`,
+ * `msph run DECK [-o FOLDER]`.  The C counterpart of SPHYSICSgen_2D and
+ * SPHYSICS_2D: same input files, same output files. */
+#define _XOPEN_SOURCE 700 /* realpath, chdir, mkdir */
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "list_directed.h"
+#include "msph_error.h"
+#include "msph_gen.h"
+#include "msph_solve.h"
+
+#define MSPH_VERSION "0.1"
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: msph gen DECK            generate INDAT, IPART, ... here "
+            "(like SPHYSICSgen_2D < DECK)\n"
+            "       msph solve               run the solver here (like "
+            "SPHYSICS_2D)\n"
+            "       msph run DECK [-o DIR]   both, in DIR (default "
+            "out/<deck name>)\n"
+            "options: --quiet (no progress line), --help, --version\n");
+}
+
+static int report(const msph_error *e)
+{
+    char line[1024];
+    msph_error_format(e, "msph", line, sizeof line);
+    fprintf(stderr, "%s\n", line);
+    return msph_error_exit_code(e);
+}
+
+/* the XZ kind of the run folder: precision_kind.2D (first item 4 or 8),
+ * single precision without the file (a folder of the legacy generator) */
+static int folder_xz_kind(int *kind, msph_error *e)
+{
+    char *text;
+    long size;
+    *kind = 4;
+    if (access("precision_kind.2D", F_OK) != 0)
+        return MSPH_OK;
+    if (ld_load_file("precision_kind.2D", &text, &size, e) != MSPH_OK)
+        return MSPH_EIO;
+    ld_reader rd;
+    ld_init(&rd, text, size, "precision_kind.2D");
+    int st = ld_read_int(&rd, "XZ kind", kind, e);
+    int line = rd.ln[0];
+    free(text);
+    if (st == MSPH_OK && *kind != 4 && *kind != 8)
+        st = msph_error_set(e, MSPH_EINPUT, "precision_kind.2D", line,
+                            "XZ kind", "must be 4 (single) or 8 (double)");
+    return st;
+}
+
+static int solve_here(int quiet, msph_error *e)
+{
+    int kind;
+    int st = folder_xz_kind(&kind, e);
+    if (st != MSPH_OK)
+        return st;
+    struct msph_solve_options opt = {.progress = !quiet && isatty(2),
+                                     .summary = !quiet};
+    return kind == 8 ? msph_solve_xz8(&opt, e) : msph_solve(&opt, e);
+}
+
+/* mkdir -p */
+static int make_folder(const char *path, msph_error *e)
+{
+    char buf[4096];
+    snprintf(buf, sizeof buf, "%s", path);
+    for (char *p = buf + 1; *p; p++) {
+        if (*p != '/')
+            continue;
+        *p = '\0';
+        if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+            return msph_error_set(e, MSPH_EIO, buf, 0, NULL,
+                                  "cannot create the folder: %s",
+                                  strerror(errno));
+        *p = '/';
+    }
+    if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+        return msph_error_set(e, MSPH_EIO, buf, 0, NULL,
+                              "cannot create the folder: %s", strerror(errno));
+    return MSPH_OK;
+}
+
+/* msph run DECK [-o FOLDER]: gen and solve in FOLDER (default out/<deck>) */
+static int run_deck(const char *deck, const char *folder, int quiet,
+                    msph_error *e)
+{
+    char def[4096], absdeck[4096];
+    if (folder == NULL) {
+        const char *b = strrchr(deck, '/');
+        b = b ? b + 1 : deck;
+        snprintf(def, sizeof def, "out/%s", b);
+        char *dot = strrchr(def + 4, '.');
+        if (dot != NULL)
+            *dot = '\0';
+        folder = def;
+    }
+    if (realpath(deck, absdeck) == NULL)
+        return msph_error_set(e, MSPH_EIO, deck, 0, NULL,
+                              "cannot open the deck: %s", strerror(errno));
+    int st = make_folder(folder, e);
+    if (st != MSPH_OK)
+        return st;
+    if (msph_gen_run(absdeck, folder, quiet ? NULL : stdout, e) != MSPH_OK) {
+        snprintf(e->file, sizeof e->file, "%s", deck);
+        return e->status;
+    }
+    if (chdir(folder) != 0)
+        return msph_error_set(e, MSPH_EIO, folder, 0, NULL,
+                              "cannot enter the folder: %s", strerror(errno));
+    st = solve_here(quiet, e);
+    if (st == MSPH_OK && !quiet)
+        printf("msph: outputs of %s are in %s\n", deck, folder);
+    return st;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return 2;
+    }
+    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
+        usage(stdout);
+        return 0;
+    }
+    if (strcmp(argv[1], "--version") == 0) {
+        printf("msph %s\n", MSPH_VERSION);
+        return 0;
+    }
+    msph_error e = {0};
+    const char *cmd = argv[1], *deck = NULL, *folder = NULL;
+    int quiet = 0;
+    for (int k = 2; k < argc; k++) {
+        if (strcmp(argv[k], "--quiet") == 0 || strcmp(argv[k], "-q") == 0) {
+            quiet = 1;
+        } else if (strcmp(argv[k], "-o") == 0 && k + 1 < argc) {
+            folder = argv[++k];
+        } else if (argv[k][0] != '-' && deck == NULL) {
+            deck = argv[k];
+        } else {
+            usage(stderr);
+            return 2;
+        }
+    }
+    int st;
+    if (strcmp(cmd, "gen") == 0 && deck != NULL && folder == NULL) {
+        st = msph_gen_run(deck, ".", quiet ? NULL : stdout, &e);
+    } else if (strcmp(cmd, "solve") == 0 && deck == NULL && folder == NULL) {
+        st = solve_here(quiet, &e);
+    } else if (strcmp(cmd, "run") == 0 && deck != NULL) {
+        st = run_deck(deck, folder, quiet, &e);
+    } else {
+        usage(stderr);
+        return 2;
+    }
+    return st == MSPH_OK ? 0 : report(&e);
+}

@@ -1,0 +1,31 @@
+/* pair_dalrymple_2d.h -- the interaction of one visited pair with dynamic
+ * (Dalrymple) boundaries, where boundary particles act like fluid (spec
+ * algorithm.md 5.4, 17.5, Dalrymple branch).  The neighbour-cell and the
+ * same-cell visits (celij_bc_dalrymple_2d, self_bc_dalrymple_2d) both
+ * call it; legacy_f's twin is pair_Dalrymple_2D.f. */
+#ifndef PAIR_DALRYMPLE_2D_H
+#define PAIR_DALRYMPLE_2D_H
+
+#include "pair_prepare.h"
+#include "viscosity_2d.h"
+
+static inline __attribute__((always_inline)) void
+pair_dalrymple_2d(struct sph_state *s, int i, int j, xz_t drx, xz_t drz,
+                  float rr2)
+{
+    struct sph_pair q;
+    float pmp = pair_prepare(s, &q, i, j, drx, drz, rr2);
+    pair_pressure(s, &q, pmp);
+    if (s->ii->i_viscos == 3)
+        pair_gradients(s, &q);
+    float termi, termj;
+    viscosity_2d(s, &q, &termi, &termj);
+    pair_energy(s, &q, pmp, termi, termj);
+    pair_continuity(s, &q);
+    pair_xsph(s, &q);
+    if (s->si->iSnapshot == 1 && s->ii->i_vort == 1 && i > s->ii->nb &&
+        j > s->ii->nb)
+        pair_vorticity(s, &q);
+}
+
+#endif

@@ -1,0 +1,59 @@
+/* pair_monaghan_2d.h -- the interaction of one visited pair with
+ * repulsive (Monaghan) boundaries: fluid pairs as with dynamic boundaries
+ * but continuity before energy; a fluid-boundary pair only gives the fluid
+ * particle the repulsive force and the wall friction (spec algorithm.md
+ * 5.4, 17.5, Monaghan branch).  Called by celij_bc_monaghan_2d and
+ * self_bc_monaghan_2d; legacy_f's twin is pair_Monaghan_2D.f. */
+#ifndef PAIR_MONAGHAN_2D_H
+#define PAIR_MONAGHAN_2D_H
+
+#include "monaghanbc_2d.h"
+#include "pair_prepare.h"
+#include "viscosity_2d.h"
+
+/* wall friction factor (V_f nu_w) (r.grad W)/(r^2 + eta^2) of fluid f */
+static inline float pair_wall_friction(const struct sph_state *s,
+                                       const struct sph_pair *q, int f)
+{
+    return (
+        float)(s->pVol[f] * s->ir->visc_wall *
+               ((q->drx * q->frx + q->drz * q->frz) / (q->rr2 + s->cr->eta2)));
+}
+
+static inline __attribute__((always_inline)) void
+pair_monaghan_2d(struct sph_state *s, int i, int j, xz_t drx, xz_t drz,
+                 float rr2)
+{
+    struct sph_pair q;
+    int nb = s->ii->nb;
+    float pmp = pair_prepare(s, &q, i, j, drx, drz, rr2);
+    float fxbp, fzbp, tau_w;
+    if (i > nb && j > nb) {
+        pair_pressure(s, &q, pmp);
+        if (s->ii->i_viscos == 3)
+            pair_gradients(s, &q);
+        float termi, termj;
+        viscosity_2d(s, &q, &termi, &termj);
+        pair_continuity(s, &q);
+        pair_energy(s, &q, pmp, termi, termj);
+        pair_xsph(s, &q);
+        if (s->si->iSnapshot == 1 && s->ii->i_vort == 1)
+            pair_vorticity(s, &q);
+    } else if (i > nb) {
+        monaghanbc_2d(s, i, j, drx, drz, q.dux, q.dwz, &fxbp, &fzbp);
+        s->ax[i] = s->ax[i] + fxbp;
+        s->az[i] = s->az[i] + fzbp;
+        tau_w = pair_wall_friction(s, &q, i);
+        s->ax[i] = s->ax[i] + tau_w * q.dux;
+        s->az[i] = s->az[i] + tau_w * q.dwz;
+    } else {
+        monaghanbc_2d(s, j, i, -drx, -drz, -q.dux, -q.dwz, &fxbp, &fzbp);
+        s->ax[j] = s->ax[j] + fxbp;
+        s->az[j] = s->az[j] + fzbp;
+        tau_w = pair_wall_friction(s, &q, j);
+        s->ax[j] = s->ax[j] - tau_w * q.dux;
+        s->az[j] = s->az[j] - tau_w * q.dwz;
+    }
+}
+
+#endif

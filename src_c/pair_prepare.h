@@ -1,0 +1,122 @@
+/* pair_prepare.h -- the part of a pair visit common to both boundary
+ * treatments (spec algorithm.md 17.5 steps 3-8): velocity difference,
+ * kernel, mean density, sound speed, v.r, the viscous time-step monitor and
+ * the pressure term P with the tensile correction.  Used by the inline
+ * pair functions pair_dalrymple_2d and pair_monaghan_2d. */
+#ifndef PAIR_PREPARE_H
+#define PAIR_PREPARE_H
+
+#include <math.h>
+
+#include "kernel_2d.h"
+#include "sph_pair.h"
+#include "sph_state.h"
+
+/* fills q for the pair (i, j) at separation (drx, drz), rr2; returns P */
+static inline __attribute__((always_inline)) float
+pair_prepare(struct sph_state *s, struct sph_pair *q, int i, int j, xz_t drx,
+             xz_t drz, float rr2)
+{
+    q->i = i;
+    q->j = j;
+    q->drx = drx;
+    q->drz = drz;
+    q->rr2 = rr2;
+    q->dux = s->up[i] - s->up[j];
+    q->dwz = s->wp[i] - s->wp[j];
+    kernel_2d(s, drx, drz, rr2, &q->frx, &q->frz, &q->wab);
+    q->rhobar = 0.5f * (s->rhop[i] + s->rhop[j]);
+    q->robar = 2.0f / (s->rhop[i] + s->rhop[j]);
+    q->cbar = 0.5f * (s->cs[i] + s->cs[j]);
+    q->dot = (float)(drx * q->dux + drz * q->dwz);
+    float vm = q->dot / (rr2 + s->cr->eta2);
+    s->sr->visc_dt = vm > s->sr->visc_dt ? vm : s->sr->visc_dt;
+
+    float pmp = s->pr[i] + s->pr[j];
+    if (s->ci->i_tensile == 1) {
+        float fw = q->wab * s->cr->od_Wdeltap;
+        fw = fw * fw;
+        fw = fw * fw;
+        float ri = s->p[i] > 0.0f ? 0.01f * s->pr[i] : 0.2f * fabsf(s->pr[i]);
+        float rj = s->p[j] > 0.0f ? 0.01f * s->pr[j] : 0.2f * fabsf(s->pr[j]);
+        pmp = pmp + (ri + rj) * fw;
+    }
+    return pmp;
+}
+
+/* the velocity-gradient sums of the pair (algorithm.md 5.8, 17.6); only
+ * the SPS model reads them */
+static inline void pair_gradients(struct sph_state *s, const struct sph_pair *q)
+{
+    int i = q->i, j = q->j;
+    float gx = s->pVol[j] * q->frx;
+    float gz = s->pVol[j] * q->frz;
+    s->dudx[i] = s->dudx[i] - q->dux * gx;
+    s->dudz[i] = s->dudz[i] - q->dux * gz;
+    s->dwdx[i] = s->dwdx[i] - q->dwz * gx;
+    s->dwdz[i] = s->dwdz[i] - q->dwz * gz;
+    gx = s->pVol[i] * q->frx;
+    gz = s->pVol[i] * q->frz;
+    s->dudx[j] = s->dudx[j] - q->dux * gx;
+    s->dudz[j] = s->dudz[j] - q->dux * gz;
+    s->dwdx[j] = s->dwdx[j] - q->dwz * gx;
+    s->dwdz[j] = s->dwdz[j] - q->dwz * gz;
+}
+
+/* pressure force of the pair on both particles (17.5 step 9) */
+static inline void pair_pressure(struct sph_state *s, const struct sph_pair *q,
+                                 float pmp)
+{
+    int i = q->i, j = q->j;
+    s->ax[i] = s->ax[i] - s->pm[j] * pmp * q->frx;
+    s->az[i] = s->az[i] - s->pm[j] * pmp * q->frz;
+    s->ax[j] = s->ax[j] + s->pm[i] * pmp * q->frx;
+    s->az[j] = s->az[j] + s->pm[i] * pmp * q->frz;
+}
+
+/* thermal energy rates (17.5 step 12) */
+static inline void pair_energy(struct sph_state *s, const struct sph_pair *q,
+                               float pmp, float termi, float termj)
+{
+    int i = q->i, j = q->j;
+    float eni = 0.5f * pmp * (q->frx * q->dux + q->frz * q->dwz);
+    float enj = 0.5f * pmp * (q->frx * q->dux + q->frz * q->dwz);
+    s->aTE[i] = s->aTE[i] + s->pm[j] * (eni + termi);
+    s->aTE[j] = s->aTE[j] + s->pm[i] * (enj + termj);
+}
+
+/* density rates (17.5 step 13) */
+static inline void pair_continuity(struct sph_state *s,
+                                   const struct sph_pair *q)
+{
+    int i = q->i, j = q->j;
+    float dvgw = q->dux * q->frx + q->dwz * q->frz;
+    s->ar[i] = s->ar[i] + s->pm[j] * dvgw;
+    s->ar[j] = s->ar[j] + s->pm[i] * dvgw;
+}
+
+/* XSPH sums (17.5 step 14) */
+static inline void pair_xsph(struct sph_state *s, const struct sph_pair *q)
+{
+    int i = q->i, j = q->j;
+    float fxi = s->pm[j] * q->wab * q->robar;
+    s->xcor[i] = s->xcor[i] - q->dux * fxi;
+    s->zcor[i] = s->zcor[i] - q->dwz * fxi;
+    float fxj = s->pm[i] * q->wab * q->robar;
+    s->xcor[j] = s->xcor[j] + q->dux * fxj;
+    s->zcor[j] = s->zcor[j] + q->dwz * fxj;
+}
+
+/* vorticity sums of a fluid pair on snapshot steps (17.5 step 15) */
+static inline void pair_vorticity(struct sph_state *s, const struct sph_pair *q)
+{
+    int i = q->i, j = q->j;
+    float vki = s->pm[j] / s->rhop[i];
+    s->vort_a[i] = s->vort_a[i] + q->dwz * q->frx * vki;
+    s->vort_b[i] = s->vort_b[i] + q->dux * q->frz * vki;
+    float vkj = s->pm[i] / s->rhop[j];
+    s->vort_a[j] = s->vort_a[j] + q->dwz * q->frx * vkj;
+    s->vort_b[j] = s->vort_b[j] + q->dux * q->frz * vkj;
+}
+
+#endif

@@ -1,0 +1,19 @@
+/* pair_shepard_2d.h -- Shepard filter sums of one fluid pair (spec
+ * algorithm.md 8, 17.14; twin of legacy_f/pair_Shepard_2D.f). */
+#ifndef PAIR_SHEPARD_2D_H
+#define PAIR_SHEPARD_2D_H
+
+#include "kernel_2d.h"
+
+static inline void pair_shepard_2d(struct sph_state *s, int i, int j, xz_t drx,
+                                   xz_t drz, float rr2)
+{
+    float frx, frz, wab;
+    kernel_2d(s, drx, drz, rr2, &frx, &frz, &wab);
+    s->sum_wab[i] = s->sum_wab[i] + wab * s->pVol[j];
+    s->rhop_sum[i] = s->rhop_sum[i] + s->pm[j] * wab;
+    s->sum_wab[j] = s->sum_wab[j] + wab * s->pVol[i];
+    s->rhop_sum[j] = s->rhop_sum[j] + s->pm[i] * wab;
+}
+
+#endif

@@ -1,0 +1,14 @@
+/* pre_celij_mls_2d.c -- MLS sums over the fluid pairs of two cells (spec
+ * algorithm.md 8, 17.14; twin of legacy_f/pre_celij_MLS_2D.f). */
+#include "pre_celij_mls_2d.h"
+
+#include "cell_visit.h"
+#include "pair_mls_2d.h"
+
+void pre_celij_mls_2d(struct sph_state *s, int ipass, int j1, int j2, int lx2)
+{
+    if (ipass == 1)
+        visit_neighbour_cells(s, j1, j2, 2, 2, lx2, pair_mls_moments_2d);
+    else
+        visit_neighbour_cells(s, j1, j2, 2, 2, lx2, pair_mls_density_2d);
+}

@@ -1,0 +1,14 @@
+/* pre_self_mls_2d.c -- MLS sums over the fluid pairs of one cell (spec
+ * algorithm.md 8, 17.14; twin of legacy_f/pre_self_MLS_2D.f). */
+#include "pre_self_mls_2d.h"
+
+#include "cell_visit.h"
+#include "pair_mls_2d.h"
+
+void pre_self_mls_2d(struct sph_state *s, int ipass, int j1)
+{
+    if (ipass == 1)
+        visit_same_cell(s, j1, 2, pair_mls_moments_2d);
+    else
+        visit_same_cell(s, j1, 2, pair_mls_density_2d);
+}

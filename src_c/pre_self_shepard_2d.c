@@ -1,0 +1,11 @@
+/* pre_self_shepard_2d.c -- Shepard sums over the fluid pairs of one cell
+ * (spec algorithm.md 8, 17.14; twin of legacy_f/pre_self_Shepard_2D.f). */
+#include "pre_self_shepard_2d.h"
+
+#include "cell_visit.h"
+#include "pair_shepard_2d.h"
+
+void pre_self_shepard_2d(struct sph_state *s, int j1)
+{
+    visit_same_cell(s, j1, 2, pair_shepard_2d);
+}

@@ -1,0 +1,91 @@
+/* read_particles_2d.c -- the fixed 7E16.8 layout x, z, u, w, rho, p, m
+ * (the pressure is recomputed later from rho); every field present and a
+ * number, rho and m positive; x, z read into the XZ kind, the rest into
+ * single (spec file-formats.md 2.2; twin of legacy_f/read_particles_2D.f). */
+#include "read_particles_2d.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fortran_read.h"
+#include "list_directed.h"
+
+/* a position field, rounded once from the text to the XZ kind */
+static int read_xz(const char *f, xz_t *v)
+{
+    int r;
+    if (MSPH_XZ_KIND == 8) {
+        double d;
+        r = fort_read_real8(f, 16, 8, &d);
+        *v = (xz_t)d;
+    } else {
+        float x;
+        r = fort_read_real4(f, 16, 8, &x);
+        *v = x;
+    }
+    return r;
+}
+
+int read_particles_2d(struct sph_state *s, int ifile)
+{
+    static const char *names[7] = {"x", "z", "u", "w", "rho", "p", "m"};
+    char fname[40];
+    if (ifile == 0)
+        snprintf(fname, sizeof fname, "IPART");
+    else
+        snprintf(fname, sizeof fname, "PART_%04d", ifile);
+    msph_error *e = &s->err;
+    char *text;
+    long size;
+    if (ld_load_file(fname, &text, &size, e) != MSPH_OK)
+        return msph_error_set(e, MSPH_EIO, fname, 0, "particles",
+                              "cannot open the file");
+    long pos = 0;
+    int st = MSPH_OK;
+    for (int i = 1; i <= s->ii->np && st == MSPH_OK; i++) {
+        if (pos >= size) {
+            st = msph_error_set(e, MSPH_EINPUT, fname, i, "particle",
+                                "missing: the file ends before the np "
+                                "particles that INDAT line 26 announces");
+            break;
+        }
+        long n = (long)strcspn(text + pos, "\n");
+        char line[7 * 16 + 1];
+        memset(line, ' ', sizeof line);
+        memcpy(line, text + pos, (size_t)(n < 112 ? n : 112));
+        line[112] = '\0';
+        pos += n + 1;
+        float v[7];
+        for (int k = 0; k < 7 && st == MSPH_OK; k++) {
+            char field[17], item[32];
+            memcpy(field, line + 16 * k, 16);
+            field[16] = '\0';
+            snprintf(item, sizeof item, "field %d (%s)", k + 1, names[k]);
+            if (strspn(field, " \t\r") == 16)
+                st = msph_error_set(e, MSPH_EINPUT, fname, i, item,
+                                    "blank (each of the 7 fields has 16 "
+                                    "columns)");
+            else if (fort_read_real4(field, 16, 8, &v[k]) || v[k] != v[k])
+                st = msph_error_set(e, MSPH_EINPUT, fname, i, item,
+                                    "not a number: \"%s\"", field);
+        }
+        if (st != MSPH_OK)
+            break;
+        read_xz(line, &s->xp[i]);
+        read_xz(line + 16, &s->zp[i]);
+        s->up[i] = v[2];
+        s->wp[i] = v[3];
+        s->rhop[i] = v[4];
+        s->p[i] = v[5];
+        s->pm[i] = v[6];
+        if (!(s->rhop[i] > 0.0f))
+            st = msph_error_set(e, MSPH_EINPUT, fname, i, "field 5 (rho)",
+                                "density must be positive");
+        else if (!(s->pm[i] > 0.0f))
+            st = msph_error_set(e, MSPH_EINPUT, fname, i, "field 7 (m)",
+                                "mass must be positive");
+    }
+    free(text);
+    return st;
+}

@@ -1,0 +1,44 @@
+/* updatenormals_2d.c -- from the two linked neighbours (a self link is
+ * replaced by the mirror image of the other one): n = (-d_z, d_x)/|d| with
+ * d = d_fwd + d_back, t = (n_z, -n_x), spacings |d_fwd|, |d_back| (0.001 h
+ * when zero) (spec algorithm.md 7.2, particle-generation.md 3.2; twin of
+ * legacy_f/updateNormals_2D.f). */
+#include "updatenormals_2d.h"
+
+#include <math.h>
+
+void updatenormals_2d(struct sph_state *s, int n1, int n2)
+{
+    for (int ib = n1; ib <= n2; ib++) {
+        int ip = s->iBP_prev[ib], iq = s->iBP_next[ib];
+        float dxf = (float)(s->xp[iq] - s->xp[ib]);
+        float dzf = (float)(s->zp[iq] - s->zp[ib]);
+        float dxb = (float)(s->xp[ib] - s->xp[ip]);
+        float dzb = (float)(s->zp[ib] - s->zp[ip]);
+        if (iq == ib) {
+            dxf = dxb;
+            dzf = dzb;
+        }
+        if (ip == ib) {
+            dxb = dxf;
+            dzb = dzf;
+        }
+        float dxs = dxf + dxb, dzs = dzf + dzb;
+        float rn = sqrtf(dxs * dxs + dzs * dzs);
+        if (rn > 0.0f) {
+            s->xnb[ib] = -dzs / rn;
+            s->znb[ib] = dxs / rn;
+        } else {
+            s->xnb[ib] = 0.0f;
+            s->znb[ib] = 0.0f;
+        }
+        s->tnx[ib] = s->znb[ib];
+        s->tnz[ib] = -s->xnb[ib];
+        s->deltap_fwd[ib] = sqrtf(dxf * dxf + dzf * dzf);
+        s->deltap_back[ib] = sqrtf(dxb * dxb + dzb * dzb);
+        if (s->deltap_fwd[ib] == 0.0f)
+            s->deltap_fwd[ib] = 0.001f * s->ir->h;
+        if (s->deltap_back[ib] == 0.0f)
+            s->deltap_back[ib] = 0.001f * s->ir->h;
+    }
+}

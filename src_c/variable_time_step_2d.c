@@ -1,0 +1,40 @@
+/* variable_time_step_2d.c -- dt1 from the largest SPH acceleration (the
+ * particle found without gravity, gravity added afterwards; ties to the
+ * later index), dt2 from the largest sound speed and the viscous monitor
+ * (spec algorithm.md 10, 17.11; twin of legacy_f/variable_time_step_2D.f). */
+#include "variable_time_step_2d.h"
+
+#include <math.h>
+
+void variable_time_step_2d(struct sph_state *s)
+{
+    const struct sph_const_r *cr = s->cr;
+    float fa_max = -1000.0f, cs_max = -1000.0f;
+    int i_max = -1000;
+    int i1 = s->ii->IBC == 1 ? s->ci->nstart : s->ii->nb + 1;
+    for (int i = i1; i <= s->ii->np; i++) {
+        float fa = sqrtf(s->ax[i] * s->ax[i] + s->az[i] * s->az[i]);
+        if (fa >= fa_max) {
+            i_max = i;
+            fa_max = fa;
+        }
+        if (s->cs[i] >= cs_max)
+            cs_max = s->cs[i];
+    }
+    float y;
+    if (i_max > 0) {
+        float gx = s->ax[i_max] + cr->grx, gz = s->az[i_max] + cr->grz;
+        y = gx * gx + gz * gz;
+    } else {
+        y = cr->grx * cr->grx + cr->grz * cr->grz;
+    }
+    float h = s->ir->h;
+    float sy = powf(y, 0.25f);
+    struct sph_step_r *sr = s->sr;
+    sr->dt1 = sqrtf(h) / sy;
+    if (cs_max > 0.0f)
+        sr->dt2 = h / (cs_max + h * sr->visc_dt);
+    else
+        sr->dt2 = sr->dt1;
+    sr->dtnew = s->ir->CFL_number * (sr->dt1 < sr->dt2 ? sr->dt1 : sr->dt2);
+}

@@ -1,0 +1,35 @@
+/* viscosity_laminar_2d.h -- laminar viscosity (Lo and Shao) of one pair
+ * (twin of legacy_f/viscosity_laminar_2D.f; spec algorithm.md 5.5, 17.7). */
+#ifndef VISCOSITY_LAMINAR_2D_H
+#define VISCOSITY_LAMINAR_2D_H
+
+#include "sph_pair.h"
+#include "sph_state.h"
+
+void viscosity_laminar_2d(struct sph_state *s, const struct sph_pair *q,
+                          float *termi, float *termj);
+
+/* the laminar factor K of the pair (formed in the XZ kind, stored once in
+ * single), shared with viscosity_laminar_sps_2d */
+static inline float viscosity_laminar_factor(const struct sph_state *s,
+                                             const struct sph_pair *q)
+{
+    return (
+        float)(2.0f * s->ir->viscos_val * q->robar *
+               ((q->drx * q->frx + q->drz * q->frz) / (q->rr2 + s->cr->eta2)));
+}
+
+/* adds the laminar accelerations of factor k to i and j and returns the
+ * energy term -K/2 |dv|^2 */
+static inline float viscosity_laminar_apply(struct sph_state *s,
+                                            const struct sph_pair *q, float k)
+{
+    int i = q->i, j = q->j;
+    s->ax[i] = s->ax[i] + s->pm[j] * k * q->dux;
+    s->az[i] = s->az[i] + s->pm[j] * k * q->dwz;
+    s->ax[j] = s->ax[j] - s->pm[i] * k * q->dux;
+    s->az[j] = s->az[j] - s->pm[i] * k * q->dwz;
+    return -(0.5f * k * (q->dux * q->dux + q->dwz * q->dwz));
+}
+
+#endif

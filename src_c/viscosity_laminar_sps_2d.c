@@ -1,0 +1,27 @@
+/* viscosity_laminar_sps_2d.c -- SPS stress (tau/rho of correct_2d) and
+ * laminar viscosity (spec algorithm.md 5.5, 17.7; twin of
+ * legacy_f/viscosity_laminar+SPS_2D.f). */
+#include "viscosity_laminar_sps_2d.h"
+
+#include "viscosity_laminar_2d.h"
+
+void viscosity_laminar_sps_2d(struct sph_state *s, const struct sph_pair *q,
+                              float *termi, float *termj)
+{
+    int i = q->i, j = q->j;
+    float taup_xx = s->tau_xx[i] + s->tau_xx[j];
+    float taup_xz = s->tau_xz[i] + s->tau_xz[j];
+    float taup_zz = s->tau_zz[i] + s->tau_zz[j];
+    float sps_x = taup_xx * q->frx + taup_xz * q->frz;
+    float sps_z = taup_xz * q->frx + taup_zz * q->frz;
+    s->ax[i] = s->ax[i] + s->pm[j] * sps_x;
+    s->az[i] = s->az[i] + s->pm[j] * sps_z;
+    s->ax[j] = s->ax[j] - s->pm[i] * sps_x;
+    s->az[j] = s->az[j] - s->pm[i] * sps_z;
+
+    float k = viscosity_laminar_factor(s, q);
+    float lam = viscosity_laminar_apply(s, q, k);
+    float sps_e = 0.5f * (q->dux * sps_x + q->dwz * sps_z);
+    *termi = lam - sps_e;
+    *termj = lam - sps_e;
+}

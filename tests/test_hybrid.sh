@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Incremental porting (issue 4): every module of `make list-modules` ported
+# on its own, and all of them together, into SPHYSICS_2D_hybrid must give
+# the same bytes as the pure legacy_f run.  Each hybrid runs the short
+# decks that exercise its module (inputs/short, see MAP below), with the
+# debugging dumps of steps 1 and 10 switched on, and every output file is
+# compared with legacy_f's (cmp).
+set -u
+. "$(dirname "$0")/tools/common.sh"
+cd "$REPO"
+w=$(tmpdir); trap 'rm -rf "$w"' EXIT
+export MSPH_DUMP_STEPS=1,10
+
+# the legacy_f runs every hybrid is compared with
+for d in inputs/short/*.txt; do
+  n=$(basename "$d" .txt)
+  "$REPO/tests/tools/run_case.sh" "$d" "$w/ref/$n" >/dev/null 2>&1 || { fail "legacy_f run of $n"; exit 1; }
+done
+
+deck_of() { ls inputs/short/"$1"_*.txt; }
+# module -> the short decks that exercise it (default: s04 s05)
+declare -A MAP=(
+  [kernel_gaussian_2d]="s01" [kernel_quadratic_2d]="s02" [kernel_cubic_2d]="s03 s05"
+  [kernel_wendland5_2d]="s04 s06" [kernel_2d]="s01 s02 s03 s04"
+  [viscosity_artificial_2d]="s01 s04" [viscosity_laminar_2d]="s02 s05"
+  [viscosity_laminar_sps_2d]="s03" [viscosity_2d]="s01 s02 s03"
+  [step_verlet_2d]="s02 s08" [step_symplectic_2d]="s03 s05" [step_predictor_corrector_2d]="s01 s04"
+  [densityfilter_shepard_2d]="s02 s03" [pre_celij_shepard_2d]="s02 s03" [pre_self_shepard_2d]="s02 s03"
+  [densityfilter_mls_2d]="s04 s06" [pre_celij_mls_2d]="s04 s09" [pre_self_mls_2d]="s04 s09"
+  [lu_decomposition_2d]="s04 s09"
+  [celij_bc_monaghan_2d]="s04 s08" [self_bc_monaghan_2d]="s04 s08" [monaghanbc_2d]="s04 s08"
+  [read_normals_2d]="s04" [updatenormals_2d]="s04 s08"
+  [celij_bc_dalrymple_2d]="s01 s05" [self_bc_dalrymple_2d]="s01 s05"
+  [periodicitycorrection_2d]="s05" [ac_periodic_2d]="s05" [check_limits_wrap_2d]="s05"
+  [read_restart_2d]="s07" [poute_2d]="s06 s07" [sphysics_2d]="s06 s07" [getdata_2d]="s04 s07"
+  [correct_2d]="s03 s04"
+)
+
+# check_hybrid NAME "MODULES" "DECKS": build, run each deck, compare
+check_hybrid() {
+  local name=$1 mods=$2 decks=$3 bad="" out=$w/$1
+  if ! make -s hybrid HYBRID_NAME="hy_$name" PORTED="$mods" > "$w/$name.build.log" 2>&1; then
+    fail "hybrid $name: build failed: $(grep -m1 -iE 'error|undefined' "$w/$name.build.log")"; return
+  fi
+  for k in $decks; do
+    local d; d=$(deck_of "$k"); local n; n=$(basename "$d" .txt)
+    GEN=$BIN/SPHYSICSgen_2D SOLVE=$BIN/hy_$name "$REPO/tests/tools/run_case.sh" "$d" "$out/$n" >/dev/null 2>&1 ||
+      { bad="$bad $n(run failed)"; continue; }
+    local files; files=$(cd "$w/ref/$n" && ls | grep -v '\.log$')
+    local diff; diff=$(cmp_files "$w/ref/$n" "$out/$n" $files)
+    [ -n "$diff" ] && bad="$bad $n:$diff"
+  done
+  rm -f "$BIN/hy_$name"; rm -rf "$out" "$BUILD/hybrid/hy_$name"
+  if [ -n "$bad" ]; then fail "hybrid $name: differs from legacy_f:$bad"
+  else pass "hybrid $name (decks $decks identical to legacy_f)"; fi
+}
+BUILD=$REPO/build
+export -f check_hybrid deck_of cmp_files pass fail
+export w BIN REPO BUILD
+
+mods=$(make -s list-modules)
+for m in $mods; do echo "$m ${MAP[$m]:-s04 s05}"; done |
+  xargs -P 2 -L 1 bash -c 'check_hybrid "$0" "$0" "${*}"'
+all_decks=$(for d in inputs/short/*.txt; do basename "$d" | cut -d_ -f1; done | tr '\n' ' ')
+check_hybrid all "$mods" "$all_decks"

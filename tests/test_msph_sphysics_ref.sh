@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# msph (the C port) against the real SPHysics 2D v2.2: `msph gen deck.txt`
+# and `msph solve` in a fresh folder for every reference folder of
+# ../shared/sphysics-ref; every stored generator and solver file must be
+# byte-identical (issue 4).  Two folders at a time.
+set -u
+. "$(dirname "$0")/tools/common.sh"
+if [ ! -d "$REF" ]; then skip "sphysics-ref: $REF not found"; exit 0; fi
+export GEN="$BIN/msph gen" GEN_TAKES_PATH=1 SOLVE="$BIN/msph solve --quiet" LABEL_PREFIX="msph "
+ls -d "$REF"/*/ "$REF"/generator/*/ | sed 's:/$::' | grep -v '/generator$' |
+  xargs -P 2 -n 1 "$REPO/tests/tools/check_ref_folder.sh"
