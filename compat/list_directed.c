@@ -49,28 +49,23 @@ static int fail(const ld_reader *rd, int line, const char *item, msph_error *e,
 
 /* ------------------------------------------------------------ records */
 
-/* deck_nextline: the next record (up to a line feed) becomes the current
- * line; the end of the text is an error naming the answer being read. */
-static int ld_nextline(ld_reader *rd, const char *item, msph_error *e)
+const char *ld_cr_hint(const ld_reader *rd)
 {
-    /* hint for the end-of-input message: the previous record holds a CR
-     * followed by more text (CR-only line ends make a single record) */
-    const char *hint = "";
     for (int j = 0; j < rd->len - 1; j++) {
         if (rd->line[j] != '\r')
             continue;
         for (int k = j + 1; k < rd->len; k++)
-            if (rd->line[k] != ' ') {
-                hint = "; the deck seems to use CR-only line ends: "
+            if (rd->line[k] != ' ')
+                return "; the deck seems to use CR-only line ends: "
                        "convert them to LF or CRLF";
-                break;
-            }
     }
+    return "";
+}
+
+int ld_next_record(ld_reader *rd)
+{
     if (rd->next >= rd->size)
-        return fail(rd, rd->lineno + 1, item, e,
-                    "end of input: the deck ends before this answer "
-                    "(missing line or truncated deck)%s",
-                    hint);
+        return 1;
     const char *start = rd->text + rd->next;
     long rest = rd->size - rd->next;
     const char *lf = memchr(start, '\n', (size_t)rest);
@@ -81,6 +76,19 @@ static int ld_nextline(ld_reader *rd, const char *item, msph_error *e)
     rd->next += reclen + (lf ? 1 : 0);
     rd->lineno += 1;
     rd->pos = 0;
+    return 0;
+}
+
+/* deck_nextline: the next record (up to a line feed) becomes the current
+ * line; the end of the text is an error naming the answer being read. */
+static int ld_nextline(ld_reader *rd, const char *item, msph_error *e)
+{
+    const char *hint = ld_cr_hint(rd);
+    if (ld_next_record(rd) != 0)
+        return fail(rd, rd->lineno + 1, item, e,
+                    "end of input: the deck ends before this answer "
+                    "(missing line or truncated deck)%s",
+                    hint);
     return MSPH_OK;
 }
 
@@ -339,16 +347,19 @@ int ld_conv_real8(const char *t, int n, double *v)
     return 0;
 }
 
-/* deck_conv: value j (1-based) of nval, text val[0..lv-1] without
- * separators, to the target type; the error names the value. */
-static int ld_conv(ld_reader *rd, char type, const char *val, int lv, int j,
-                   int nval, const char *item, msph_error *e)
+/* deck_conv (legacy_f/gen/deck_conv.f) */
+int ld_conv_value(ld_reader *rd, char type, const char *val, int lv, int j,
+                  int nval, const char *item, msph_error *e)
 {
     char what[128];
     int lshow = lv > 40 ? 40 : lv;
-    snprintf(what, sizeof what, "value %d of %d ('%.*s')", j, nval, lshow, val);
+    if (nval > 0)
+        snprintf(what, sizeof what, "value %d of %d ('%.*s')", j, nval, lshow,
+                 val);
+    else
+        snprintf(what, sizeof what, "value %d ('%.*s')", j, lshow, val);
     rd->ln[j - 1] = rd->lineno;
-    if (memchr(val, '*', (size_t)lv) != NULL)
+    if (lv > LD_TOKEN_MAX || memchr(val, '*', (size_t)lv) != NULL)
         goto bad;
     if (type == 'I') {
         int iv;
@@ -356,10 +367,11 @@ static int ld_conv(ld_reader *rd, char type, const char *val, int lv, int j,
         if (ld_conv_int(val, lv, &iv) != 0) {
             if (ld_conv_real8(val, lv, &dv) == 0)
                 return fail(rd, rd->lineno, item, e,
-                            "%s is not an integer: this answer must be "
-                            "written without decimal point or exponent "
-                            "(or the integer is out of range)",
-                            what);
+                            "%s is not an integer: %s without decimal point "
+                            "or exponent (or the integer is out of range)",
+                            what,
+                            nval > 0 ? "this answer must be written"
+                                     : "write it");
             goto bad;
         }
         rd->vi[j - 1] = iv;
@@ -508,7 +520,7 @@ int ld_read(ld_reader *rd, const char *types, const char *item, msph_error *e)
             }
             if (badrep) {
                 /* ld_conv refuses a value holding '*' */
-                if ((rc = ld_conv(rd, types[nitem], tok, ltok, nitem + 1, nval,
+                if ((rc = ld_conv_value(rd, types[nitem], tok, ltok, nitem + 1, nval,
                                   item, e)) != MSPH_OK)
                     return rc;
                 return fail(rd, rd->lineno, item, e,
@@ -526,7 +538,7 @@ int ld_read(ld_reader *rd, const char *types, const char *item, msph_error *e)
                             "the repeat count in '%.*s' covers values of "
                             "different types (integer/real)",
                             ltok, tok);
-            if ((rc = ld_conv(rd, types[nitem - 1], val, lval, nitem, nval,
+            if ((rc = ld_conv_value(rd, types[nitem - 1], val, lval, nitem, nval,
                               item, e)) != MSPH_OK)
                 return rc;
         }

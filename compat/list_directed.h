@@ -59,6 +59,16 @@ typedef struct ld_reader {
  * copied: both must outlive the reader. */
 void ld_init(ld_reader *rd, const char *text, long size, const char *file);
 
+/* The next record (up to a line feed; one longer than LD_LINE_MAX is cut,
+ * rd->trunc) becomes the current line: 0, or 1 at the end of the text
+ * (nothing changes then). */
+int ld_next_record(ld_reader *rd);
+
+/* "" or the hint of the end-of-input messages when the current record
+ * holds a CR followed by more text (a deck with CR-only line ends is one
+ * record) */
+const char *ld_cr_hint(const ld_reader *rd);
+
 /* One list-directed READ of strlen(types) values (at most LD_MAX_VALUES),
  * types[j] = 'I' (INTEGER), 'R' (REAL*4) or 'D' (REAL*8), starting on the
  * next record.  item names the answer in messages. */
@@ -76,6 +86,15 @@ int ld_read_real8(ld_reader *rd, const char *item, double *v, msph_error *e);
 int ld_conv_int(const char *t, int n, int *v);
 int ld_conv_real4(const char *t, int n, float *v);
 int ld_conv_real8(const char *t, int n, double *v);
+
+/* One value of a READ (deck_conv): val[0..lv-1] (no separators, no
+ * repeat count) converted to type 'I', 'R' or 'D' into rd->vi / vr / vd
+ * [j - 1], its line into rd->ln[j - 1]; an error names "value j of nval
+ * ('val')", or "value j ('val')" when nval is 0 (the Micro-SPH block).
+ * Refused: '*', more than LD_TOKEN_MAX characters, a decimal point or
+ * exponent in an integer, non-finite reals. */
+int ld_conv_value(ld_reader *rd, char type, const char *val, int lv, int j,
+                  int nval, const char *item, msph_error *e);
 
 /* Reads the file at path whole into a new buffer (*text, free() it; a NUL
  * is added after the *size bytes).  MSPH_EIO with a message naming path

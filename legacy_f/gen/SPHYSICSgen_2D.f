@@ -10,8 +10,9 @@ c     generated in memory before the first file is written, so a bad
 c     deck (message on stderr, exit status 1) leaves the folder as it
 c     was.  Files written: INDAT, IPART, matlabin, gate, obstacle,
 c     wavemaker, Floating_Bodies.txt, Tsunami_Landslide.txt,
-c     NORMALS.init (Monaghan BC), RESTART (start option 2) and
-c     precision_kind.2D.  See docs/decks.md.
+c     NORMALS.init (Monaghan BC), RESTART (start option 2),
+c     precision_kind.2D and, when the deck starts with a Micro-SPH
+c     block, MICROSPH.  See docs/decks.md and docs/microsph.md.
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
       real t0, t1
@@ -32,6 +33,7 @@ c --- everything is known: write the files
       call write_side_files
       if (IBC .eq. 1) call write_NORMALS
       call write_precision
+      if (i_msph .eq. 1) call write_MICROSPH
 
       call cpu_time(t1)
       write(6,*) ' nbf  = ', nbf

@@ -23,6 +23,7 @@ c --- B1 box size, B2 spacing
       if (vlz .le. 0.) call gen_fail(dk_ln(2), trim(it),
      &     'LZ = '//trim(fmt_real(vlz))//' must be > 0')
       vly = 0.
+      if (i_msph .eq. 1) call msph_regions_box
       it = 'particle spacing dx, dz'
       write(6,'(A)') ' Particle spacing dx, dz ?'
       call deck_read('DD', trim(it))

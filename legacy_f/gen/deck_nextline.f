@@ -11,7 +11,11 @@ c     (then a lone CR also ends a record).  (Re-opening /dev/stdin reads
 c     a redirected regular file from its start, which is what
 c     "SPHYSICSgen_2D < deck" needs.)
 c     Lines longer than len_dk characters are truncated (dk_trunc).
-c     The end of the input is an error naming the answer being read.
+c     The end of the input is an error naming the answer being read,
+c     except in the end-of-input mode of the Micro-SPH block (dk_eofok:
+c     dk_eof is set and the current line is undefined).
+c     Lines given back by msph_block (dk_replay > 0) are replayed first:
+c     an empty line when dk_replay = 2, then the saved line dk_save.
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
       character*(*) item
@@ -20,6 +24,23 @@ c     ------------------------------------------------------------------
       character*80 hint
       integer ios, nc, iu, j
       logical got
+
+      dk_eof = .false.
+      if (dk_replay .gt. 0) then
+         if (dk_replay .eq. 2) then
+            dk_line = ' '
+            dk_len = 0
+            dk_trunc = .false.
+         else
+            dk_line = dk_save
+            dk_len = dk_savlen
+            dk_trunc = dk_savtr
+         endif
+         dk_replay = dk_replay - 1
+         dk_lineno = dk_lineno + 1
+         dk_pos = 1
+         return
+      endif
 
       iu = 9
       if (dk_mode .eq. 0) then
@@ -61,6 +82,10 @@ c     record for gfortran)
                goto 10
             endif
          else if (is_iostat_end(ios)) then
+            if (.not. got .and. dk_eofok) then
+               dk_eof = .true.
+               return
+            endif
             if (.not. got) call gen_fail(dk_lineno+1, item,
      &           'end of input: the deck ends before this answer '//
      &           '(missing line or truncated deck)'//trim(hint))
@@ -70,6 +95,10 @@ c     record for gfortran)
          endif
       else
          read(5,'(A)',advance='no',size=nc,iostat=ios) dk_line
+         if (is_iostat_end(ios) .and. dk_eofok) then
+            dk_eof = .true.
+            return
+         endif
          if (is_iostat_end(ios)) then
             call gen_fail(dk_lineno+1, item,
      &           'end of input: the deck ends before this answer '//

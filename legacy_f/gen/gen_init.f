@@ -3,6 +3,7 @@ c     ------------------------------------------------------------------
 c     Constants of the generator and a defined start state.
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
+      integer k
 
       np = 0
       nb = 0
@@ -54,4 +55,41 @@ c     answers that are not asked on every path
       fX2 = 0.d0
       fZ1 = 0.d0
       fZ2 = 0.d0
+
+c     deck reader: nothing to replay, end of input is an error
+      dk_replay = 0
+      dk_savlen = 0
+      dk_savtr = .false.
+      dk_eofok = .false.
+      dk_eof = .false.
+
+c     Micro-SPH block: absent; the defaults of docs/microsph.md
+      i_msph = 0
+      ms_ln_open = 0
+      do k = 1, ms_nkey
+         ms_ln(k) = 0
+      end do
+      ms_nph = 1
+      ms_icol = 1
+      ms_sigma = 0.
+      ms_epsn = 0.05
+      ms_iadh = 1
+      ms_gamma = 0.
+      ms_c0 = 0.
+      ms_grav(1) = 0.
+      ms_grav(2) = -9.81
+      ms_body(1) = 0.
+      ms_body(2) = 0.
+      ms_label(1) = 0.3
+      ms_label(2) = 0.5
+      ms_nvis = 0
+      ms_nbeta = 0
+      ms_nrho = 0
+      do k = 1, ms_nphmax
+         ms_vis(k) = 0.
+         ms_beta(k) = 0.
+         ms_rho(k) = 0.
+      end do
+      ms_nreg = 0
+      g_hyd = g
       end

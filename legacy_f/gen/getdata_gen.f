@@ -8,6 +8,9 @@ c     ------------------------------------------------------------------
       include 'common_gen.2D'
       character*64 it
 
+c --- the optional Micro-SPH block before the legacy answers
+      call msph_block
+
 c --- Q1 start option
       it = 'start option'
       write(6,'(A)') ' Start option: 0 = new run, 1 = restart, '//
@@ -161,8 +164,14 @@ c --- Q9 equation of state, Q10 depth, Q11 sound-speed coefficient
       write(6,*) coef
       if (coef .le. 0.) call gen_fail(dk_ln(1), trim(it),
      &     'answer '//trim(fmt_real(coef))//' must be > 0')
-c     B = coef^2 rho0 g h_SWL / gamma, left to right in single
-      B = coef*coef*rho0*g*h_SWL/gamma
+c     B = coef^2 rho0 g h_SWL / gamma, left to right in single (g =
+c     9.81 even with the gravity of a Micro-SPH block), or from the
+c     block's c0: B = c0^2 rho0 / gamma
+      if (i_msph .eq. 1 .and. ms_ln(10) .gt. 0) then
+         B = ms_c0*ms_c0*rho0/gamma
+      else
+         B = coef*coef*rho0*g*h_SWL/gamma
+      endif
       TE0 = 0.
       write(6,*) ' B = ', B, '  c0 = ', sqrt(gamma*B/rho0)
 

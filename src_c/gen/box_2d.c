@@ -8,6 +8,7 @@
 #include "fortran_intrinsics.h"
 #include "gen_deck.h"
 #include "gen_msg.h"
+#include "gen_msph.h"
 #include "gen_particles.h"
 
 int box_2d(struct gen_state *g)
@@ -33,6 +34,8 @@ int box_2d(struct gen_state *g)
         return gen_fail(g, MSPH_EINPUT, rd->ln[1], it, "LZ = %s must be > 0",
                         fmt_real(g->vlz).s);
     g->vly = 0.f;
+    if (g->i_msph == 1)
+        GEN_TRY(msph_regions_box(g));
     it = "particle spacing dx, dz";
     gen_log_a(g, " Particle spacing dx, dz ?");
     GEN_TRY(ld_read(rd, "DD", it, e));

@@ -63,6 +63,35 @@ void gen_init(struct gen_state *g, const char *deck, const char *text,
     g->fX2 = 0.0;
     g->fZ1 = 0.0;
     g->fZ2 = 0.0;
+
+    /* Micro-SPH block: absent; the defaults of docs/microsph.md */
+    g->i_msph = 0;
+    g->ms_ln_open = 0;
+    for (int k = 0; k < MS_NKEY; k++)
+        g->ms_ln[k] = 0;
+    g->ms_nph = 1;
+    g->ms_icol = 1;
+    g->ms_sigma = 0.f;
+    g->ms_epsn = 0.05f;
+    g->ms_iadh = 1;
+    g->ms_gamma = 0.f;
+    g->ms_c0 = 0.f;
+    g->ms_grav[0] = 0.f;
+    g->ms_grav[1] = -9.81f;
+    g->ms_body[0] = 0.f;
+    g->ms_body[1] = 0.f;
+    g->ms_label[0] = 0.3f;
+    g->ms_label[1] = 0.5f;
+    g->ms_nvis = 0;
+    g->ms_nbeta = 0;
+    g->ms_nrho = 0;
+    for (int k = 0; k < MS_NPHMAX; k++) {
+        g->ms_vis[k] = 0.f;
+        g->ms_beta[k] = 0.f;
+        g->ms_rho[k] = 0.f;
+    }
+    g->ms_nreg = 0;
+    g->g_hyd = g->g;
 }
 
 void gen_free(struct gen_state *g)

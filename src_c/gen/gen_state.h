@@ -13,7 +13,9 @@
  *     check_position_2d keep their Fortran values;
  *   - the deck reader state (/deck_c/, /deck_d/, ...) is an ld_reader
  *     (compat/list_directed.h); its results are 0-based (rd.vi[0] is the
- *     Fortran dk_vi(1));
+ *     Fortran dk_vi(1)); the Fortran's replay of the lines read while
+ *     looking for the Micro-SPH block (/deck_s/, /deck_p/) is a copy of
+ *     the reader taken before (msph_block.c);
  *   - the run context: the deck path (messages), the log and the error
  *     record. */
 #ifndef MSPH_GEN_STATE_H
@@ -24,6 +26,11 @@
 
 #include "list_directed.h"
 #include "msph_error.h"
+
+/* limits of the Micro-SPH block (common_gen.2D): keywords, phases, regions */
+#define MS_NKEY 14
+#define MS_NPHMAX 8
+#define MS_NREGMAX 32
 
 struct gen_state {
     /* /part_d/, /part_r/: particles in IPART order (boundary 1..nb, then
@@ -64,6 +71,22 @@ struct gen_state {
     /* /deck_lines/ */
     int ln_alg, ln_dbc, ln_box, ln_dxdz, ln_per, ln_cfg;
     int ln_fluid, ln_coefh, gen_line;
+
+    /* /msph_i/, /msph_r/: the Micro-SPH block of the deck (docs/microsph.md,
+     * "Deck extension"; legacy_f/gen/common_gen.2D).  ms_ln[k-1] is the
+     * line of keyword k (0 = not given): 1 phases, 2 coloured_phase,
+     * 3 sigma, 4 eps_n, 5 adhesion_model, 6 beta, 7 gamma, 8 viscosity,
+     * 9 rho0, 10 c0, 11 gravity, 12 body_force, 13 interface_label,
+     * 14 region (the first one); ms_nvis, ms_nbeta, ms_nrho = number of
+     * values given; region k (0-based): phase, kind (1 rect, 2 circle),
+     * values (xmin xmax zmin zmax, or xc zc r 0), line.  g_hyd is the
+     * gravity of the hydrostatic initialisation (9.81 or -gz). */
+    int i_msph, ms_ln_open, ms_nph, ms_icol, ms_iadh, ms_nvis;
+    int ms_nbeta, ms_nrho, ms_nreg, ms_ln[MS_NKEY];
+    int ms_rph[MS_NREGMAX], ms_rkind[MS_NREGMAX], ms_rln[MS_NREGMAX];
+    float ms_sigma, ms_epsn, ms_gamma, ms_c0, ms_grav[2], ms_body[2];
+    float ms_label[2], ms_vis[MS_NPHMAX], ms_beta[MS_NPHMAX];
+    float ms_rho[MS_NPHMAX], ms_rval[MS_NREGMAX][4], g_hyd;
 
     /* /deck_c/ (gen_item) and the deck reader */
     char gen_item[64];

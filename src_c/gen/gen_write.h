@@ -26,6 +26,9 @@ int write_normals(struct gen_state *g);
 /* write_precision.c: precision_kind.2D */
 int write_precision(struct gen_state *g);
 
+/* write_microsph.c: MICROSPH (only with the Micro-SPH block) */
+int write_microsph(struct gen_state *g);
+
 /* write_side_files.c: matlabin, RESTART (start option 2), gate,
  * obstacle, wavemaker, Floating_Bodies.txt, Tsunami_Landslide.txt */
 int write_side_files(struct gen_state *g);

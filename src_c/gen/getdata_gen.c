@@ -6,12 +6,16 @@
 
 #include "gen_deck.h"
 #include "gen_msg.h"
+#include "gen_msph.h"
 
 int getdata_gen(struct gen_state *g)
 {
     ld_reader *rd = &g->rd;
     msph_error *e = g->err;
     const char *it;
+
+    /* the optional Micro-SPH block before the legacy answers */
+    GEN_TRY(msph_block(g));
 
     /* Q1 start option */
     it = "start option";
@@ -181,8 +185,13 @@ int getdata_gen(struct gen_state *g)
     if (g->coef <= 0.f)
         return gen_fail(g, MSPH_EINPUT, rd->ln[0], it, "answer %s must be > 0",
                         fmt_real(g->coef).s);
-    /* B = coef^2 rho0 g h_SWL / gamma, left to right in single */
-    g->B = g->coef * g->coef * g->rho0 * g->g * g->h_SWL / g->gamma;
+    /* B = coef^2 rho0 g h_SWL / gamma, left to right in single (g = 9.81
+     * even with the gravity of a Micro-SPH block), or from the block's c0:
+     * B = c0^2 rho0 / gamma */
+    if (g->i_msph == 1 && g->ms_ln[9] > 0)
+        g->B = g->ms_c0 * g->ms_c0 * g->rho0 / g->gamma;
+    else
+        g->B = g->coef * g->coef * g->rho0 * g->g * g->h_SWL / g->gamma;
     g->TE0 = 0.f;
     gen_log_list(g, "crcr", " B = ", (double)g->B,
                  "  c0 = ", (double)sqrtf(g->gamma * g->B / g->rho0));

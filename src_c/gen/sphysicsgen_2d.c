@@ -3,7 +3,8 @@
  * (spec deck-format.md, particle-generation.md, file-formats.md 2;
  * docs/decks.md).  The deck is read whole from its file; the whole deck
  * is read and validated and every particle generated in memory before the
- * first file is written, so a bad deck leaves the folder as it was. */
+ * first file is written, so a bad deck leaves the folder as it was.  A deck
+ * that starts with a Micro-SPH block also gets MICROSPH (docs/microsph.md). */
 #include <stdlib.h>
 #include <time.h>
 
@@ -31,6 +32,8 @@ static int gen_all(struct gen_state *g)
     if (g->IBC == 1)
         GEN_TRY(write_normals(g));
     GEN_TRY(write_precision(g));
+    if (g->i_msph == 1)
+        GEN_TRY(write_microsph(g));
     return MSPH_OK;
 }
 

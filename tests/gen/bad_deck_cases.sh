@@ -46,3 +46,68 @@ setline 5 0 > "$TMP/deck.txt";                         check filter_period_0 5 "
 # blank line before the last answer: the read continues, then end of input
 awk 'NR==39 { print "" } { print }' "$TMP/good.txt" | head -39 > "$TMP/deck.txt"
 check blank_line_then_eof 40 "position precision"
+
+# ---- the Micro-SPH block (docs/microsph.md, "Deck extension")
+# msph_block LINE...: MICRO-SPH on line 1, the LINEs on lines 2, 3, ...,
+# END MICRO-SPH, then the good deck (box 4.0 x 4.0 on deck line 17 + block)
+msph_block() {
+  echo "MICRO-SPH"
+  for l in "$@"; do printf '%s\n' "$l"; done
+  echo "END MICRO-SPH"
+  cat "$TMP/good.txt"
+}
+msph_block 'phases 2' 'surface_tension 1' > "$TMP/deck.txt";  check msph_unknown_keyword 3 "Micro-SPH block"
+msph_block 'sigma 1' '# c' 'SIGMA 2' > "$TMP/deck.txt";        check msph_twice 4 "sigma"
+msph_block 'phases 2.0' > "$TMP/deck.txt";                     check msph_phases_real 2 "phases"
+msph_block 'phases 99999999999' > "$TMP/deck.txt";             check msph_phases_overflow 2 "phases"
+msph_block 'phases 9' > "$TMP/deck.txt";                       check msph_phases_9 2 "phases"
+msph_block 'phases 0' > "$TMP/deck.txt";                       check msph_phases_0 2 "phases"
+msph_block 'sigma abc' > "$TMP/deck.txt";                      check msph_sigma_text 2 "sigma"
+msph_block 'sigma' > "$TMP/deck.txt";                          check msph_sigma_missing 2 "sigma"
+msph_block 'sigma -1' > "$TMP/deck.txt";                       check msph_sigma_negative 2 "sigma"
+msph_block 'sigma 1e39' > "$TMP/deck.txt";                     check msph_sigma_overflow 2 "sigma"
+msph_block 'sigma 1 2' > "$TMP/deck.txt";                      check msph_sigma_two 2 "sigma"
+msph_block 'eps_n 0' > "$TMP/deck.txt";                        check msph_eps_n_0 2 "eps_n"
+msph_block 'adhesion_model 3' > "$TMP/deck.txt";               check msph_adhesion_3 2 "adhesion_model"
+msph_block 'gamma -0.5' > "$TMP/deck.txt";                     check msph_gamma_negative 2 "gamma"
+msph_block 'c0 0' > "$TMP/deck.txt";                           check msph_c0_0 2 "c0"
+msph_block 'gravity 0' > "$TMP/deck.txt";                      check msph_gravity_one 2 "gravity"
+msph_block 'gravity 0 -9.81 5' > "$TMP/deck.txt";              check msph_gravity_three 2 "gravity"
+msph_block 'gravity 0 9.81' > "$TMP/deck.txt";                 check msph_gravity_up 2 "gravity"
+msph_block 'gravity 0,,-9.81' > "$TMP/deck.txt";               check msph_null_value 2 "gravity"
+msph_block 'gravity 3*0' > "$TMP/deck.txt";                    check msph_repeat_too_many 2 "gravity"
+msph_block 'body_force 0*1 0' > "$TMP/deck.txt";               check msph_zero_repeat 2 "body_force"
+msph_block 'body_force 1 x*2' > "$TMP/deck.txt";               check msph_bad_repeat 2 "body_force"
+msph_block 'interface_label 0.5 0.3' > "$TMP/deck.txt";        check msph_label_reversed 2 "interface_label"
+msph_block 'interface_label 0.3 2.5' > "$TMP/deck.txt";        check msph_label_above_2 2 "interface_label"
+msph_block 'phases 2' 'coloured_phase 3' > "$TMP/deck.txt";    check msph_coloured_gt_n 3 "coloured_phase"
+msph_block 'coloured_phase 2' > "$TMP/deck.txt";               check msph_coloured_one_phase 2 "coloured_phase"
+msph_block 'viscosity 1e-6 2e-6' 'phases 3' > "$TMP/deck.txt"; check msph_viscosity_count 2 "viscosity"
+msph_block 'viscosity 1e-6 -2e-6' > "$TMP/deck.txt";           check msph_viscosity_negative 2 "viscosity"
+msph_block 'phases 2' 'beta 1 2 3' > "$TMP/deck.txt";          check msph_beta_count 3 "beta"
+msph_block 'phases 2' 'beta 1 9*2' > "$TMP/deck.txt";          check msph_beta_nine 3 "beta"
+msph_block 'phases 2' 'rho0 1000 998' > "$TMP/deck.txt";       check msph_rho0_unequal 3 "rho0"
+msph_block 'phases 3' 'rho0 1000 1000' > "$TMP/deck.txt";      check msph_rho0_count 3 "rho0"
+msph_block 'rho0 -1000' > "$TMP/deck.txt";                     check msph_rho0_negative 2 "rho0"
+msph_block 'region 1 rect 0 5 0 1' > "$TMP/deck.txt";          check msph_region_rect_outside 2 "region"
+msph_block 'phases 2' 'region 2 circle 0.1 2 0.5' > "$TMP/deck.txt"; check msph_region_circle_outside 3 "region"
+msph_block 'region 1 rect -0.1 1 0 1' > "$TMP/deck.txt";       check msph_region_rect_negative 2 "region"
+msph_block 'phases 2' 'region 3 rect 0 1 0 1' > "$TMP/deck.txt"; check msph_region_phase_gt_n 3 "region"
+msph_block 'region 0 rect 0 1 0 1' > "$TMP/deck.txt";          check msph_region_phase_0 2 "region"
+msph_block 'region 1 square 0 1 0 1' > "$TMP/deck.txt";        check msph_region_kind 2 "region"
+msph_block 'region 1' > "$TMP/deck.txt";                       check msph_region_no_kind 2 "region"
+msph_block 'region 1 rect 1 0.5 0 1' > "$TMP/deck.txt";        check msph_region_rect_reversed 2 "region"
+msph_block 'region 1 circle 1 1 0' > "$TMP/deck.txt";          check msph_region_circle_r0 2 "region"
+msph_block 'region 1 circle 1 1 0.5 0' > "$TMP/deck.txt";      check msph_region_circle_four 2 "region"
+msph_block 'region 1 rect 0 1 0' > "$TMP/deck.txt";            check msph_region_rect_three 2 "region"
+{ echo MICRO-SPH; for k in $(seq 33); do echo 'region 1 rect 0 1 0 1'; done; echo 'END MICRO-SPH'; cat "$TMP/good.txt"; } \
+    > "$TMP/deck.txt";                                         check msph_region_33 34 "region"
+msph_block 'END' > "$TMP/deck.txt";                            check msph_end_alone 2 "Micro-SPH block"
+msph_block "sigma $(printf ' %.0s' $(seq 4100))1" > "$TMP/deck.txt"; check msph_long_line 2 "Micro-SPH block"
+# END MICRO-SPH forgotten: the first legacy answer is taken as a keyword
+{ echo MICRO-SPH; echo 'phases 2'; cat "$TMP/good.txt"; } > "$TMP/deck.txt"; check msph_no_end 3 "Micro-SPH block"
+# END MICRO-SPH forgotten at the end of the input
+printf 'MICRO-SPH\nphases 2\n\n# only the block\n' > "$TMP/deck.txt"; check msph_eof_in_block 5 "Micro-SPH block"
+# an error in the legacy answers names the deck line (block lines counted)
+msph_block 'phases 2' 'sigma 1' | awk 'NR==6 { sub(/^[^ \t]*/, "five") } { print }' \
+    > "$TMP/deck.txt";                                         check msph_legacy_line 6 "kernel"

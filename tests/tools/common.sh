@@ -24,3 +24,15 @@ cmp_files() {
 run_gen() {
   if [ "${GEN_TAKES_PATH:-0}" = 1 ]; then $GEN "$1"; else $GEN < "$1"; fi
 }
+# expect WANT LABEL CMD...: PASS when the command exits with WANT; its
+# output (stdout and stderr) is left in $OUT for has
+expect() {
+  local want=$1 label=$2; shift 2
+  OUT=$("$@" 2>&1); local rc=$?
+  if [ $rc -eq "$want" ]; then pass "$label"
+  else fail "$label: exit $rc, expected $want: $(echo "$OUT" | tail -2 | tr '\n' ' ')"; fi
+}
+# has LABEL TEXT: PASS when $OUT contains TEXT
+has() {
+  if grep -qF -- "$2" <<< "$OUT"; then pass "$1"; else fail "$1: no '$2' in: $(echo "$OUT" | tail -3 | tr '\n' ' ')"; fi
+}

@@ -1,0 +1,109 @@
+/* write_microsph.c -- MICROSPH, only with the Micro-SPH block
+ * (legacy_f/gen/write_MICROSPH.f; docs/microsph.md): the options for the
+ * solver, one item per line, a keyword and its values, written as
+ * gfortran's list-directed write(u,*) 'keyword', values does it (a
+ * character item, then the numeric fields of compat/fortran_format.h).
+ * viscosity and beta always hold N values: viscosity defaults to the
+ * deck's viscosity value for every phase (one value = every phase), beta
+ * to 0 (one value = the coloured phase only).  A circle region is written
+ * as kind 2 with the values xc zc r 0. */
+#include <stdio.h>
+
+#include "fortran_format.h"
+#include "gen_write.h"
+
+/* the fields of write(f,*) 'key', values */
+static void put_key(FILE *f, const char *key)
+{
+    char s[40];
+    fort_list_char(key, s, (int)sizeof s);
+    fputs(s, f);
+}
+
+static void put_int(FILE *f, int v)
+{
+    char s[13];
+    fort_list_int(v, s);
+    fputs(s, f);
+}
+
+static void put_real(FILE *f, float v)
+{
+    char s[18];
+    fort_list_real4(v, s);
+    fputs(s, f);
+}
+
+int write_microsph(struct gen_state *g)
+{
+    FILE *f;
+    float vis[MS_NPHMAX], bet[MS_NPHMAX];
+    int k;
+
+    for (k = 0; k < g->ms_nph; k++) {
+        if (g->ms_nvis == 0)
+            vis[k] = g->viscos_val;
+        else if (g->ms_nvis == 1)
+            vis[k] = g->ms_vis[0];
+        else
+            vis[k] = g->ms_vis[k];
+        if (g->ms_nbeta == 0)
+            bet[k] = 0.f;
+        else if (g->ms_nbeta == 1)
+            bet[k] = k + 1 == g->ms_icol ? g->ms_beta[0] : 0.f;
+        else
+            bet[k] = g->ms_beta[k];
+    }
+
+    GEN_TRY(open_out(g, "MICROSPH", &f));
+    put_key(f, "nphase");
+    put_int(f, g->ms_nph);
+    fputc('\n', f);
+    put_key(f, "coloured_phase");
+    put_int(f, g->ms_icol);
+    fputc('\n', f);
+    put_key(f, "sigma");
+    put_real(f, g->ms_sigma);
+    fputc('\n', f);
+    put_key(f, "eps_n");
+    put_real(f, g->ms_epsn);
+    fputc('\n', f);
+    put_key(f, "adhesion_model");
+    put_int(f, g->ms_iadh);
+    fputc('\n', f);
+    put_key(f, "gamma");
+    put_real(f, g->ms_gamma);
+    fputc('\n', f);
+    put_key(f, "gravity");
+    put_real(f, g->ms_grav[0]);
+    put_real(f, g->ms_grav[1]);
+    fputc('\n', f);
+    put_key(f, "body_force");
+    put_real(f, g->ms_body[0]);
+    put_real(f, g->ms_body[1]);
+    fputc('\n', f);
+    put_key(f, "interface_label");
+    put_real(f, g->ms_label[0]);
+    put_real(f, g->ms_label[1]);
+    fputc('\n', f);
+    put_key(f, "viscosity");
+    for (k = 0; k < g->ms_nph; k++)
+        put_real(f, vis[k]);
+    fputc('\n', f);
+    put_key(f, "beta");
+    for (k = 0; k < g->ms_nph; k++)
+        put_real(f, bet[k]);
+    fputc('\n', f);
+    put_key(f, "nregion");
+    put_int(f, g->ms_nreg);
+    fputc('\n', f);
+    for (k = 0; k < g->ms_nreg; k++) {
+        put_key(f, "region");
+        put_int(f, g->ms_rph[k]);
+        put_int(f, g->ms_rkind[k]);
+        for (int j = 0; j < 4; j++)
+            put_real(f, g->ms_rval[k][j]);
+        fputc('\n', f);
+    }
+    return close_out(g, "MICROSPH", f);
+}
