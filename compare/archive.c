@@ -1,6 +1,7 @@
 /* archive.c -- HDF5 archives of run folders: pack, unpack, read back
  * (docs/compare.md "Archive layout"; issue 3).  Numeric tables (PART_*,
- * DETPART_*, EPART, IPART, ENERGY, DT, RESTART, VORT_*) become 2-D float64
+ * DETPART_*, EPART, IPART, ENERGY, DT, RESTART, VORT_*, the Micro-SPH
+ * CPART_*, CDETPART_*, CEPART) become 2-D float64
  * datasets, chunked, shuffled and deflated; a table is stored only when
  * the text writers of legacy_files.c give back its exact bytes, otherwise
  * (and for every other file) the bytes themselves are stored.  File format
@@ -302,9 +303,13 @@ static void frames_for(frames_cache *fc, const char *folder, const char *rel,
     }
     *step = -1;
     *time = -1;
-    if (fc->frames)
-        lf_frames_lookup(fc->frames, fc->nframes, util_basename(rel), step,
-                         time);
+    const char *b = util_basename(rel);
+    /* a Micro-SPH side file (CPART_0003) has the row of its snapshot
+     * (PART_0003) when frames.txt does not list it */
+    if (fc->frames && !lf_frames_lookup(fc->frames, fc->nframes, b, step,
+                                        time) &&
+        lf_kind_of_name(b) == LF_MICROSPH)
+        lf_frames_lookup(fc->frames, fc->nframes, b + 1, step, time);
 }
 
 static int pack_table(hid_t g, const lf_file *t, int xz, long step,

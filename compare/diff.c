@@ -3,7 +3,11 @@
  * decimals; each is rounded to the precision it was produced in (double
  * for x and z of particle files of a double-XZ run, float for everything
  * else) and the distance is the difference of the two rounded values
- * mapped to ordered integers.  Statistics per column with GSL. */
+ * mapped to ordered integers.  Integer columns (RESTART itime, ngrab;
+ * phase, label of the Micro-SPH side files) have |diff| as distance and
+ * pass only when equal or within an --abs/--rel/envelope tolerance of
+ * their own (--ulp does not loosen them).  Statistics per column with
+ * GSL. */
 #define _POSIX_C_SOURCE 200809L
 
 #include "diff.h"
@@ -199,22 +203,28 @@ int diff_files(const char *name, const lf_file *ref, const lf_file *test,
     for (int c = 0; c < nc; c++) {
         diff_col *col = &r->col[c];
         col->name = lf_column(ref->kind, c);
-        int dbl = ref->kind == LF_PART && c < 2 && xz == 8;
-        int per = o->periodic && ref->kind == LF_PART && c == 0;
+        lf_coltype type = lf_column_type(ref->kind, c);
+        int dbl = type == LF_COL_XZ && xz == 8;
+        int integer = type == LF_COL_INT;
+        int per = o->periodic && type == LF_COL_XZ && !strcmp(col->name, "x");
         const diff_tol *ta = find_tol(o->abs, o->nabs, col->name);
         const diff_tol *tr = find_tol(o->rel, o->nrel, col->name);
         double tenv = -1;
         if (er) {
-            int ec = env_column(o->env, col->name);
+            int ec = env_column(o->env, er, col->name);
             if (ec >= 0)
                 tenv = o->factor * er->v[ec];
         }
         col->ulp_double = dbl;
+        col->integer = integer;
         for (long i = 0; i < rows; i++) {
             double a = ref->v[i * nc + c], b = test->v[i * nc + c];
             value_diff(a, b, dbl, per, o->period, &d[i], &u[i]);
             ad[i] = fabs(d[i]);
-            int ok = u[i] <= o->ulp || (ta && within(ad[i], ta->v, a, b)) ||
+            if (integer) /* the distance of integers is |diff| itself */
+                u[i] = ad[i] < (double)LONG_MAX ? (long)ad[i] : LONG_MAX;
+            int ok = (integer ? u[i] == 0 : u[i] <= o->ulp) ||
+                     (ta && within(ad[i], ta->v, a, b)) ||
                      (tr && within(ad[i], tr->v * fabs(a), a, b)) ||
                      (tenv >= 0 && within(ad[i], tenv, a, b));
             if (!ok) {

@@ -33,6 +33,7 @@ typedef struct {
     double max_abs, rms, mean;
     long max_ulp;         /* LONG_MAX: NaN against a number, or overflow */
     int ulp_double;       /* 1: ULPs of double, 0: of float */
+    int integer;          /* integer column: max_ulp is the max |diff| */
     long worst_row;       /* 1-based row of the largest |diff|, 0 if none */
     double worst_ref, worst_test;
     long nbad;            /* values outside the tolerance */

@@ -1,5 +1,7 @@
-/* envelope.c -- reads the envelope.txt layout of ../shared/sphysics-ref
- * (see envelope.h and docs/compare.md "--envelope"). */
+/* envelope.c -- reads the envelope.txt layout of ../shared/sphysics-ref,
+ * with further header lines for other column sets such as those of the
+ * Micro-SPH side files (see envelope.h and docs/compare.md
+ * "--envelope"). */
 #define _POSIX_C_SOURCE 200809L
 
 #include "envelope.h"
@@ -29,6 +31,35 @@ static int token(const char **p, const char *end, const char **tok, int *len)
     return 1;
 }
 
+/* a header line "frame COL... (comment)" after its first token */
+static int read_header(const char *path, long line, const char *q,
+                       const char *eol, env_header *h, mc_error *e)
+{
+    const char *tok;
+    int len;
+    h->ncols = 0;
+    while (token(&q, eol, &tok, &len) && tok[0] != '(') {
+        if (h->ncols == ENV_MAXCOLS || len >= 16) {
+            mc_seterr(e, "%s line %ld: too many or too long column names",
+                      path, line);
+            return MC_EINPUT;
+        }
+        memcpy(h->col[h->ncols], tok, len);
+        h->col[h->ncols][len] = '\0';
+        h->ncols++;
+    }
+    if (h->ncols == 0) {
+        mc_seterr(e, "%s line %ld: no column names", path, line);
+        return MC_EINPUT;
+    }
+    return MC_OK;
+}
+
+static int is_header(const char *tok, int len)
+{
+    return len == 5 && strncmp(tok, "frame", 5) == 0;
+}
+
 int env_read(const char *path, envelope *env, mc_error *e)
 {
     char *b;
@@ -50,30 +81,27 @@ int env_read(const char *path, envelope *env, mc_error *e)
         int len;
         line++;
         if (line == 1) { /* title */
-        } else if (line == 2) {
-            if (!token(&q, eol, &tok, &len) || len != 5 ||
-                strncmp(tok, "frame", 5) != 0) {
-                mc_seterr(e, "%s line 2: not an envelope header (expected "
-                          "\"frame x z u w rho p ...\")", path);
+            p = eol + 1;
+            continue;
+        }
+        int has = token(&q, eol, &tok, &len);
+        int header = has && is_header(tok, len);
+        if (line == 2 && !header) {
+            mc_seterr(e, "%s line 2: not an envelope header (expected "
+                      "\"frame x z u w rho p ...\")", path);
+            st = MC_EINPUT;
+            break;
+        } else if (header) {
+            if (env->nheaders == ENV_MAXHEADERS) {
+                mc_seterr(e, "%s line %ld: more than %d header lines", path,
+                          line, ENV_MAXHEADERS);
                 st = MC_EINPUT;
                 break;
             }
-            while (token(&q, eol, &tok, &len) && tok[0] != '(') {
-                if (env->ncols == ENV_MAXCOLS || len >= 16) {
-                    mc_seterr(e, "%s line 2: too many or too long column "
-                              "names", path);
-                    st = MC_EINPUT;
-                    break;
-                }
-                memcpy(env->col[env->ncols], tok, len);
-                env->col[env->ncols][len] = '\0';
-                env->ncols++;
-            }
-            if (st == MC_OK && env->ncols == 0) {
-                mc_seterr(e, "%s line 2: no column names", path);
-                st = MC_EINPUT;
-            }
-        } else if (token(&q, eol, &tok, &len)) {
+            st = read_header(path, line, q, eol, &env->headers[env->nheaders],
+                             e);
+            env->nheaders++;
+        } else if (has) { /* a frame row: its name is in tok */
             if (env->nrows == cap) {
                 cap = cap ? 2 * cap : 64;
                 env_row *r = realloc(env->rows, (long)cap * (long)sizeof *r);
@@ -85,6 +113,7 @@ int env_read(const char *path, envelope *env, mc_error *e)
                 env->rows = r;
             }
             env_row *r = &env->rows[env->nrows];
+            const env_header *h = &env->headers[env->nheaders - 1];
             if (len >= (int)sizeof r->frame) {
                 mc_seterr(e, "%s line %ld: frame name too long", path, line);
                 st = MC_EINPUT;
@@ -92,10 +121,11 @@ int env_read(const char *path, envelope *env, mc_error *e)
             }
             memcpy(r->frame, tok, len);
             r->frame[len] = '\0';
-            for (int c = 0; c < env->ncols; c++) {
+            r->header = env->nheaders - 1;
+            for (int c = 0; c < h->ncols; c++) {
                 if (!token(&q, eol, &tok, &len)) {
                     mc_seterr(e, "%s line %ld: %d values where the header "
-                              "names %d", path, line, c, env->ncols);
+                              "names %d", path, line, c, h->ncols);
                     st = MC_EINPUT;
                     break;
                 }
@@ -132,10 +162,11 @@ const env_row *env_find(const envelope *env, const char *frame)
     return NULL;
 }
 
-int env_column(const envelope *env, const char *name)
+int env_column(const envelope *env, const env_row *r, const char *name)
 {
-    for (int c = 0; c < env->ncols; c++)
-        if (!strcmp(env->col[c], name))
+    const env_header *h = &env->headers[r->header];
+    for (int c = 0; c < h->ncols; c++)
+        if (!strcmp(h->col[c], name))
             return c;
     return -1;
 }
@@ -144,5 +175,5 @@ void env_free(envelope *env)
 {
     free(env->rows);
     env->rows = NULL;
-    env->nrows = env->ncols = 0;
+    env->nrows = env->nheaders = 0;
 }

@@ -1,7 +1,9 @@
 /* legacy_files.c -- readers and writers of the legacy SPHysics 2D text
  * files (spec file-formats.md 1.1 E16.8 and I8, 1.2 gfortran list-directed
  * REAL(4), 2.1 INDAT, 2.2/3.1 particle files, 3.2 VORT, 3.3 DT, 3.4 ENERGY,
- * 3.5 RESTART), the XZ kind of a run folder (file-formats.md 5) and the
+ * 3.5 RESTART) and the Micro-SPH side files CPART_nnnn, CDETPART_nnnn,
+ * CEPART (legacy_f/poute_microsph_2D.f), as one table of kinds and
+ * columns; the XZ kind of a run folder (file-formats.md 5) and the
  * frames.txt of ../shared/sphysics-ref.  See legacy_files.h. */
 #define _POSIX_C_SOURCE 200809L
 
@@ -14,14 +16,90 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *const part_cols[] = {"x", "z", "u", "w", "rho", "p", "m"};
-static const char *const energy_cols[] = {"time",   "ekin_f", "epot_f",
-                                          "eth_f",  "ekin_b", "epot_b",
-                                          "eth_b"};
-static const char *const dt_cols[] = {"time", "dt1", "dt2", "dt_new"};
-static const char *const restart_cols[] = {"itime", "time", "ngrab", "dt"};
-static const char *const vort_cols[] = {"vort"};
-static const char *const indat_cols[] = {"value"};
+/* ------------------------------------------------------------ kinds */
+
+/* the field a column is written in */
+typedef enum { FLD_NONE, FLD_E16_8, FLD_I3, FLD_I8, FLD_LIST_REAL4 } fld;
+
+typedef struct {
+    const char *name;
+    lf_coltype type;
+    fld field;
+} coldef;
+
+#define R4(n) {n, LF_COL_REAL4, FLD_E16_8}
+static const coldef part_cols[] = {{"x", LF_COL_XZ, FLD_E16_8},
+                                   {"z", LF_COL_XZ, FLD_E16_8},
+                                   R4("u"), R4("w"), R4("rho"), R4("p"),
+                                   R4("m")};
+static const coldef energy_cols[] = {R4("time"),   R4("ekin_f"), R4("epot_f"),
+                                     R4("eth_f"),  R4("ekin_b"), R4("epot_b"),
+                                     R4("eth_b")};
+static const coldef dt_cols[] = {{"time", LF_COL_REAL4, FLD_LIST_REAL4},
+                                 {"dt1", LF_COL_REAL4, FLD_LIST_REAL4},
+                                 {"dt2", LF_COL_REAL4, FLD_LIST_REAL4},
+                                 {"dt_new", LF_COL_REAL4, FLD_LIST_REAL4}};
+static const coldef restart_cols[] = {{"itime", LF_COL_INT, FLD_I8},
+                                      R4("time"),
+                                      {"ngrab", LF_COL_INT, FLD_I8},
+                                      R4("dt")};
+static const coldef vort_cols[] = {R4("vort")};
+static const coldef indat_cols[] = {{"value", LF_COL_REAL4, FLD_NONE}};
+/* Micro-SPH side files (legacy_f/poute_microsph_2D.f): (I3,6E16.8,I3),
+ * every real REAL*4 whatever the XZ kind */
+static const coldef microsph_cols[] = {{"phase", LF_COL_INT, FLD_I3},
+                                       R4("colour"), R4("nabs"), R4("nx"),
+                                       R4("nz"),     R4("curv"), R4("fabs"),
+                                       {"label", LF_COL_INT, FLD_I3}};
+#undef R4
+
+typedef struct {
+    const char *label;   /* kind attribute of archives, JSON "kind" */
+    int ncols;
+    const coldef *cols;
+    const char *format;  /* row format attribute of archives */
+} kinddef;
+
+#define KIND(label, cols, format)                                          \
+    {label, (int)(sizeof cols / sizeof cols[0]), cols, format}
+static const kinddef kinds[] = {
+    [LF_BYTES] = {"bytes", 0, NULL, ""},
+    [LF_PART] = KIND("part", part_cols, "7E16.8"),
+    [LF_ENERGY] = KIND("energy", energy_cols, "7E16.8"),
+    [LF_DT] = KIND("dt", dt_cols,
+                   "4 list-directed REAL(4) (17 characters each)"),
+    [LF_RESTART] = KIND("restart", restart_cols, "I8,E16.8,I8,E16.8"),
+    [LF_VORT] = KIND("vort", vort_cols, "E16.8"),
+    [LF_INDAT] = KIND("indat", indat_cols, ""),
+    [LF_MICROSPH] = KIND("microsph", microsph_cols, "I3,6E16.8,I3"),
+};
+#undef KIND
+#define NKINDS ((int)(sizeof kinds / sizeof kinds[0]))
+
+static const kinddef *kind_def(lf_kind k)
+{
+    return (int)k >= 0 && (int)k < NKINDS ? &kinds[k] : &kinds[LF_BYTES];
+}
+
+/* file names: exact, or a prefix followed by the output counter; group
+ * and sub give the step order (a counted file sorts by its number, then
+ * by sub: VORT_ and CPART_ after the PART_ of the same number) */
+typedef struct {
+    const char *name;
+    int counted;
+    lf_kind kind;
+    int group, sub;
+} name_rule;
+
+static const name_rule name_rules[] = {
+    {"INDAT", 0, LF_INDAT, 0, 0},       {"IPART", 0, LF_PART, 1, 0},
+    {"PART_", 1, LF_PART, 2, 0},        {"VORT_", 1, LF_VORT, 2, 1},
+    {"CPART_", 1, LF_MICROSPH, 2, 2},   {"DETPART_", 1, LF_PART, 3, 0},
+    {"CDETPART_", 1, LF_MICROSPH, 3, 1}, {"EPART", 0, LF_PART, 4, 0},
+    {"CEPART", 0, LF_MICROSPH, 4, 1},   {"DT", 0, LF_DT, 5, 0},
+    {"ENERGY", 0, LF_ENERGY, 6, 0},     {"RESTART", 0, LF_RESTART, 7, 0},
+};
+#define NSUB 3 /* values of name_rule.sub */
 
 static int is_digit(char c) { return c >= '0' && c <= '9'; }
 
@@ -37,148 +115,85 @@ static int is_counter(const char *s)
     return 1;
 }
 
-lf_kind lf_kind_of_name(const char *name)
+/* the rule for a base name, NULL for none */
+static const name_rule *rule_of(const char *b)
 {
-    const char *b = util_basename(name);
-    if (!strcmp(b, "IPART") || !strcmp(b, "EPART"))
-        return LF_PART;
-    if (!strncmp(b, "PART_", 5) && is_counter(b + 5))
-        return LF_PART;
-    if (!strncmp(b, "DETPART_", 8) && is_counter(b + 8))
-        return LF_PART;
-    if (!strncmp(b, "VORT_", 5) && is_counter(b + 5))
-        return LF_VORT;
-    if (!strcmp(b, "ENERGY"))
-        return LF_ENERGY;
-    if (!strcmp(b, "DT"))
-        return LF_DT;
-    if (!strcmp(b, "RESTART"))
-        return LF_RESTART;
-    if (!strcmp(b, "INDAT"))
-        return LF_INDAT;
-    return LF_BYTES;
+    for (int i = 0; i < (int)(sizeof name_rules / sizeof name_rules[0]); i++) {
+        const name_rule *r = &name_rules[i];
+        size_t n = strlen(r->name);
+        if (r->counted ? !strncmp(b, r->name, n) && is_counter(b + n)
+                       : !strcmp(b, r->name))
+            return r;
+    }
+    return NULL;
 }
 
-const char *lf_kind_label(lf_kind k)
+lf_kind lf_kind_of_name(const char *name)
 {
-    switch (k) {
-    case LF_PART: return "part";
-    case LF_ENERGY: return "energy";
-    case LF_DT: return "dt";
-    case LF_RESTART: return "restart";
-    case LF_VORT: return "vort";
-    case LF_INDAT: return "indat";
-    default: return "bytes";
-    }
+    const name_rule *r = rule_of(util_basename(name));
+    return r ? r->kind : LF_BYTES;
 }
+
+const char *lf_kind_label(lf_kind k) { return kind_def(k)->label; }
 
 int lf_kind_from_label(const char *label, lf_kind *k)
 {
-    static const lf_kind all[] = {LF_BYTES, LF_PART,    LF_ENERGY, LF_DT,
-                                  LF_RESTART, LF_VORT, LF_INDAT};
-    for (int i = 0; i < (int)(sizeof all / sizeof all[0]); i++)
-        if (!strcmp(label, lf_kind_label(all[i]))) {
-            *k = all[i];
+    for (int i = 0; i < NKINDS; i++)
+        if (!strcmp(label, kinds[i].label)) {
+            *k = (lf_kind)i;
             return 0;
         }
     return -1;
 }
 
-int lf_is_numeric(lf_kind k) { return k != LF_BYTES; }
+int lf_is_numeric(lf_kind k) { return kind_def(k)->ncols > 0; }
 
-int lf_is_table(lf_kind k) { return k != LF_BYTES && k != LF_INDAT; }
+int lf_is_table(lf_kind k) { return lf_row_bytes(k) > 0; }
 
-int lf_ncols(lf_kind k)
-{
-    switch (k) {
-    case LF_PART:
-    case LF_ENERGY: return 7;
-    case LF_DT:
-    case LF_RESTART: return 4;
-    case LF_VORT:
-    case LF_INDAT: return 1;
-    default: return 0;
-    }
-}
+int lf_ncols(lf_kind k) { return kind_def(k)->ncols; }
 
 const char *lf_column(lf_kind k, int c)
 {
     if (c < 0 || c >= lf_ncols(k))
         return "?";
-    switch (k) {
-    case LF_PART: return part_cols[c];
-    case LF_ENERGY: return energy_cols[c];
-    case LF_DT: return dt_cols[c];
-    case LF_RESTART: return restart_cols[c];
-    case LF_VORT: return vort_cols[c];
-    case LF_INDAT: return indat_cols[c];
-    default: return "?";
-    }
+    return kind_def(k)->cols[c].name;
+}
+
+lf_coltype lf_column_type(lf_kind k, int c)
+{
+    if (c < 0 || c >= lf_ncols(k))
+        return LF_COL_REAL4;
+    return kind_def(k)->cols[c].type;
 }
 
 int lf_is_column_name(const char *name)
 {
-    static const lf_kind all[] = {LF_PART, LF_ENERGY, LF_DT,
-                                  LF_RESTART, LF_VORT, LF_INDAT};
-    for (int i = 0; i < (int)(sizeof all / sizeof all[0]); i++)
-        for (int c = 0; c < lf_ncols(all[i]); c++)
-            if (!strcmp(name, lf_column(all[i], c)))
+    for (int k = 0; k < NKINDS; k++)
+        for (int c = 0; c < kinds[k].ncols; c++)
+            if (!strcmp(name, kinds[k].cols[c].name))
                 return 1;
     return 0;
 }
 
-const char *lf_row_format(lf_kind k)
-{
-    switch (k) {
-    case LF_PART:
-    case LF_ENERGY: return "7E16.8";
-    case LF_DT: return "4 list-directed REAL(4) (17 characters each)";
-    case LF_RESTART: return "I8,E16.8,I8,E16.8";
-    case LF_VORT: return "E16.8";
-    default: return "";
-    }
-}
+const char *lf_row_format(lf_kind k) { return kind_def(k)->format; }
 
 void lf_order_key(const char *name, int *group, long *num)
 {
-    const char *b = name;
     *num = 0;
     if (strchr(name, '/')) { /* files of sub-folders come last */
         *group = 20;
         return;
     }
-    const char *digits = NULL;
-    if (!strcmp(b, "INDAT")) {
-        *group = 0;
-    } else if (!strcmp(b, "IPART")) {
-        *group = 1;
-    } else if (!strncmp(b, "PART_", 5) && is_counter(b + 5)) {
-        *group = 2;
-        digits = b + 5;
-    } else if (!strncmp(b, "VORT_", 5) && is_counter(b + 5)) {
-        *group = 2; /* with the PART of the same number, after it */
-        digits = b + 5;
-    } else if (!strncmp(b, "DETPART_", 8) && is_counter(b + 8)) {
-        *group = 3;
-        digits = b + 8;
-    } else if (!strcmp(b, "EPART")) {
-        *group = 4;
-    } else if (!strcmp(b, "DT")) {
-        *group = 5;
-    } else if (!strcmp(b, "ENERGY")) {
-        *group = 6;
-    } else if (!strcmp(b, "RESTART")) {
-        *group = 7;
-    } else {
-        *group = 10;
-    }
-    if (digits) {
-        long v = 0;
-        for (const char *s = digits; *s; s++)
+    const name_rule *r = rule_of(name);
+    *group = r ? r->group : 10;
+    if (!r)
+        return;
+    long v = 0;
+    if (r->counted)
+        for (const char *s = name + strlen(r->name); *s; s++)
             v = is_digit(*s) ? (v < 100000000 ? 10 * v + (*s - '0') : v)
                              : 999999999; /* PART_**** after all others */
-        *num = 2 * v + (b[0] == 'V');
-    }
+    *num = NSUB * v + r->sub;
 }
 
 /* ------------------------------------------------------------ numbers */
@@ -284,14 +299,39 @@ void lf_fmt_list_real4(double v, char out[18])
     fort_list_real4(lf_to_float(v), out);
 }
 
-/* I8 of an integer-valued table entry; -1 if the value is not one */
-static int fmt_i8(double v, char out[9])
+static int fld_width(fld f)
 {
-    if (!(v == floor(v)) || fabs(v) > 99999999.0) {
-        return -1;
+    switch (f) {
+    case FLD_E16_8: return 16;
+    case FLD_I3: return 3;
+    case FLD_I8: return 8;
+    case FLD_LIST_REAL4: return 17;
+    default: return 0;
     }
-    fort_i8((long)v, out);
+}
+
+/* Iw of an integer-valued table entry; -1 if the value is not an integer
+ * or does not fit in w characters */
+static int fmt_int(double v, int w, char *out)
+{
+    double top = pow(10.0, w);
+    if (!(v == floor(v)) || v >= top || v <= -top / 10)
+        return -1;
+    fort_iw((long)v, w, out);
     return 0;
+}
+
+/* one field of a row: w characters into out (plus a NUL); -1 when the
+ * value cannot be written in the field */
+static int fmt_field(fld f, double v, char *out)
+{
+    switch (f) {
+    case FLD_E16_8: lf_fmt_e16_8(v, out); return 0;
+    case FLD_LIST_REAL4: lf_fmt_list_real4(v, out); return 0;
+    case FLD_I3:
+    case FLD_I8: return fmt_int(v, fld_width(f), out);
+    default: return -1;
+    }
 }
 
 /* ------------------------------------------------------------ parsing */
@@ -328,6 +368,29 @@ static int bad_number(const char *label, long line, const char *tok, int len,
     util_quote(tok, len, q, sizeof q);
     mc_seterr(e, "%s line %ld: %s is not a number", label, line, q);
     return MC_EINPUT;
+}
+
+/* a row in the production layout: the line is exactly the row's width
+ * and every field holds one number.  Needed where fields touch (an I3 of
+ * 100 after an E16.8); gives what the tokens give wherever those work.
+ * 0 when it applies, -1 otherwise. */
+static int parse_fields(lf_kind k, const char *p, const char *eol,
+                        double *row)
+{
+    const kinddef *d = kind_def(k);
+    if (lf_row_bytes(k) == 0 || eol - p != lf_row_bytes(k) - 1)
+        return -1;
+    for (int c = 0; c < d->ncols; c++) {
+        int w = fld_width(d->cols[c].field);
+        const char *q = p, *tok, *t2;
+        int len, l2;
+        if (!next_token(&q, p + w, &tok, &len) ||
+            next_token(&q, p + w, &t2, &l2) ||
+            lf_parse_number(tok, len, &row[c]) != 0)
+            return -1;
+        p += w;
+    }
+    return 0;
 }
 
 int lf_parse(lf_file *f, const char *label, mc_error *e)
@@ -390,19 +453,28 @@ int lf_parse(lf_file *f, const char *label, mc_error *e)
                 row++;
             }
         } else {
-            int c = 0;
-            while (next_token(&q, eol, &tok, &len)) {
-                if (c < ncols &&
-                    lf_parse_number(tok, len, &f->v[row * ncols + c]) != 0)
-                    return bad_number(label, line, tok, len, e);
-                c++;
+            double *v = &f->v[row * ncols];
+            if (parse_fields(k, p, eol, v) != 0) {
+                int c = 0;
+                while (next_token(&q, eol, &tok, &len)) {
+                    if (c < ncols && lf_parse_number(tok, len, &v[c]) != 0)
+                        return bad_number(label, line, tok, len, e);
+                    c++;
+                }
+                if (c != ncols) {
+                    mc_seterr(e, "%s line %ld: %d number%s where a %s file "
+                              "has %d per line", label, line, c,
+                              c == 1 ? "" : "s", lf_kind_label(k), ncols);
+                    return MC_EINPUT;
+                }
             }
-            if (c != ncols) {
-                mc_seterr(e, "%s line %ld: %d number%s where a %s file has "
-                          "%d per line", label, line, c, c == 1 ? "" : "s",
-                          lf_kind_label(k), ncols);
-                return MC_EINPUT;
-            }
+            for (int c = 0; c < ncols; c++)
+                if (lf_column_type(k, c) == LF_COL_INT &&
+                    !(isfinite(v[c]) && v[c] == floor(v[c]))) {
+                    mc_seterr(e, "%s line %ld: %.9g in column %s is not an "
+                              "integer", label, line, v[c], lf_column(k, c));
+                    return MC_EINPUT;
+                }
             row++;
         }
         p = eol + 1;
@@ -418,19 +490,21 @@ int lf_parse(lf_file *f, const char *label, mc_error *e)
 
 long lf_row_bytes(lf_kind k)
 {
-    switch (k) {
-    case LF_PART:
-    case LF_ENERGY: return 7 * 16 + 1;
-    case LF_VORT: return 16 + 1;
-    case LF_DT: return 4 * 17 + 1;
-    case LF_RESTART: return 8 + 16 + 8 + 16 + 1;
-    default: return 0;
+    const kinddef *d = kind_def(k);
+    long n = 1; /* the end of line */
+    for (int c = 0; c < d->ncols; c++) {
+        int w = fld_width(d->cols[c].field);
+        if (w == 0)
+            return 0;
+        n += w;
     }
+    return d->ncols > 0 ? n : 0;
 }
 
 int lf_format(const lf_file *f, char **bytes, long *n, mc_error *e)
 {
     lf_kind k = f->kind;
+    const kinddef *d = kind_def(k);
     long per_line = lf_row_bytes(k);
     if (per_line == 0) {
         mc_seterr(e, "no text writer for %s files", lf_kind_label(k));
@@ -456,36 +530,17 @@ int lf_format(const lf_file *f, char **bytes, long *n, mc_error *e)
     }
     for (long r = 0; r < f->nrows; r++) {
         const double *v = f->v + r * f->ncols;
-        char fld[20];
-        if (k == LF_DT) {
-            for (int c = 0; c < 4; c++) {
-                lf_fmt_list_real4(v[c], fld);
-                memcpy(o, fld, 17);
-                o += 17;
+        for (int c = 0; c < f->ncols; c++) {
+            char fld[20];
+            int w = fld_width(d->cols[c].field);
+            if (fmt_field(d->cols[c].field, v[c], fld) != 0) {
+                free(out);
+                mc_seterr(e, "row %ld: %s = %g is not an I%d integer", r + 1,
+                          d->cols[c].name, v[c], w);
+                return MC_EINPUT;
             }
-        } else if (k == LF_RESTART) {
-            for (int c = 0; c < 4; c++) {
-                if (c % 2 == 0) {
-                    if (fmt_i8(v[c], fld) != 0) {
-                        free(out);
-                        mc_seterr(e, "row %ld: %s = %g is not an I8 integer",
-                                  r + 1, lf_column(k, c), v[c]);
-                        return MC_EINPUT;
-                    }
-                    memcpy(o, fld, 8);
-                    o += 8;
-                } else {
-                    lf_fmt_e16_8(v[c], fld);
-                    memcpy(o, fld, 16);
-                    o += 16;
-                }
-            }
-        } else {
-            for (int c = 0; c < f->ncols; c++) {
-                lf_fmt_e16_8(v[c], fld);
-                memcpy(o, fld, 16);
-                o += 16;
-            }
+            memcpy(o, fld, w);
+            o += w;
         }
         *o++ = '\n';
     }

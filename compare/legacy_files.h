@@ -1,7 +1,9 @@
 /* legacy_files.h -- the legacy SPHysics 2D text files as numeric tables
- * (spec file-formats.md 1.1, 1.2, 2.1, 2.2, 3.1-3.5): kinds recognised by
- * file name, parsing, and writers that give back the exact text (gfortran
- * E16.8, I8 and REAL(4) list-directed fields). */
+ * (spec file-formats.md 1.1, 1.2, 2.1, 2.2, 3.1-3.5) and the Micro-SPH
+ * side files of each snapshot (legacy_f/poute_microsph_2D.f): kinds
+ * recognised by file name, their columns, parsing, and writers that give
+ * back the exact text (gfortran E16.8, I3, I8 and REAL(4) list-directed
+ * fields). */
 #ifndef MSPH_COMPARE_LEGACY_FILES_H
 #define MSPH_COMPARE_LEGACY_FILES_H
 
@@ -14,10 +16,15 @@ typedef enum {
     LF_DT,      /* DT: header line, rows of 4 list-directed REAL(4) */
     LF_RESTART, /* RESTART: (I8,E16.8,I8,E16.8) */
     LF_VORT,    /* VORT_nnnn: one E16.8 per line */
-    LF_INDAT    /* INDAT: list-directed values (stored as bytes) */
+    LF_INDAT,   /* INDAT: list-directed values (stored as bytes) */
+    LF_MICROSPH /* CPART_nnnn, CDETPART_nnnn, CEPART: (I3,6E16.8,I3) rows */
 } lf_kind;
 
-#define LF_MAXCOLS 7
+/* what a column holds: a REAL(4), a position that follows the run's XZ
+ * kind (x, z of particle files), or an integer (compared exactly) */
+typedef enum { LF_COL_REAL4, LF_COL_XZ, LF_COL_INT } lf_coltype;
+
+#define LF_MAXCOLS 8
 #define LF_HEADER_MAX 160
 
 /* one legacy file: its text and, for the numeric kinds, its values */
@@ -40,6 +47,7 @@ int lf_is_numeric(lf_kind k);                /* parsed in every mode */
 int lf_is_table(lf_kind k);                  /* stored as a table in archives */
 int lf_ncols(lf_kind k);
 const char *lf_column(lf_kind k, int c);     /* column name */
+lf_coltype lf_column_type(lf_kind k, int c);
 int lf_is_column_name(const char *name);     /* a column of some kind */
 const char *lf_row_format(lf_kind k);        /* "7E16.8", ... (archive attribute) */
 

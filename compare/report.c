@@ -104,7 +104,9 @@ static void column_table(FILE *out, const diff_result *r)
         }
         fprintf(out, "         %-7s %13.6e %10s %13.6e %13.6e %9s %16s %16s%s\n",
                 k->name, k->max_abs, u, k->rms, k->mean, w, a, b,
-                k->ulp_double ? "  (double ULPs)" : "");
+                k->ulp_double ? "  (double ULPs)"
+                : k->integer  ? "  (integer)"
+                              : "");
     }
 }
 
@@ -302,7 +304,9 @@ void report_json(FILE *out, const report *rp)
                 fputs(", \"max_ulp\": ", out);
                 json_long(out, k->max_ulp);
                 fprintf(out, ", \"ulp_precision\": \"%s\", \"rms\": ",
-                        k->ulp_double ? "double" : "single");
+                        k->ulp_double ? "double"
+                        : k->integer  ? "integer"
+                                      : "single");
                 json_num(out, k->rms);
                 fputs(", \"mean\": ", out);
                 json_num(out, k->mean);

@@ -12,15 +12,6 @@ if [ ! -d "$REF/V1_dambreak_wendland_mls" ]; then skip "compare_badinput: $REF n
 V1=$REF/V1_dambreak_wendland_mls
 w=$(tmpdir); trap 'rm -rf "$w"' EXIT
 
-expect() {
-  local want=$1 label=$2; shift 2
-  OUT=$("$@" 2>&1); local rc=$?
-  if [ $rc -eq "$want" ]; then pass "$label"
-  else fail "$label: exit $rc, expected $want: $(echo "$OUT" | tail -2 | tr '\n' ' ')"; fi
-}
-has() {
-  if grep -qF -- "$2" <<< "$OUT"; then pass "$1"; else fail "$1: no '$2' in: $(echo "$OUT" | tail -3 | tr '\n' ' ')"; fi
-}
 fresh() { rm -rf "$w/t"; cp -r "$V1" "$w/t"; chmod -R u+w "$w/t"; }
 
 fresh; rm "$w/t/PART_0007"

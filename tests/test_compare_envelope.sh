@@ -11,16 +11,6 @@ if [ ! -x "$C" ]; then fail "compare_envelope: $C not built (make)"; exit 0; fi
 if [ ! -d "$REF/V1_dambreak_wendland_mls" ]; then skip "compare_envelope: $REF not found"; exit 0; fi
 w=$(tmpdir); trap 'rm -rf "$w"' EXIT
 
-expect() {
-  local want=$1 label=$2; shift 2
-  OUT=$("$@" 2>&1); local rc=$?
-  if [ $rc -eq "$want" ]; then pass "$label"
-  else fail "$label: exit $rc, expected $want: $(echo "$OUT" | tail -2 | tr '\n' ' ')"; fi
-}
-has() {
-  if grep -qF -- "$2" <<< "$OUT"; then pass "$1"; else fail "$1: no '$2' in: $(echo "$OUT" | tail -3 | tr '\n' ' ')"; fi
-}
-
 # perturb ENVELOPE FRAME IN OUT FRACTION [COL SCALE]: every third particle
 # of IN gets, in x z u w rho p, +-FRACTION x the envelope value of FRAME,
 # rounded into the 8-digit text (a value whose rounded change would leave

@@ -12,19 +12,6 @@ V2=$REF/V2_dambreak_cubic_nofilter_double
 V6=$REF/V6_periodic_symplectic_double
 w=$(tmpdir); trap 'rm -rf "$w"' EXIT
 
-# expect WANT LABEL CMD...: the command must exit with WANT; its output
-# (stdout and stderr) is left in $OUT
-expect() {
-  local want=$1 label=$2; shift 2
-  OUT=$("$@" 2>&1); local rc=$?
-  if [ $rc -eq "$want" ]; then pass "$label"
-  else fail "$label: exit $rc, expected $want: $(echo "$OUT" | tail -2 | tr '\n' ' ')"; fi
-}
-# has LABEL TEXT: $OUT must contain TEXT
-has() {
-  if grep -qF -- "$2" <<< "$OUT"; then pass "$1"; else fail "$1: no '$2' in: $(echo "$OUT" | tail -3 | tr '\n' ' ')"; fi
-}
-
 # bump FILE ROW COL STEPS: the value at ROW (1-based), COL (0-based) of a
 # 7E16.8 file moved by STEPS float ULPs, printed back as E16.8; the new
 # 8-digit text must denote exactly that float (the script picks the next
