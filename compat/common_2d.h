@@ -56,6 +56,17 @@ struct common_part_i {
     int iflag[NPAR + 1], iBP_prev[NB_MAX + 1], iBP_next[NB_MAX + 1];
 };
 
+struct common_msph_pi {
+    int iphase[NPAR + 1], i_interface[NPAR + 1];
+};
+
+struct common_msph_pr {
+    float colour[NPAR + 1], anx[NPAR + 1], anz[NPAR + 1], anorm[NPAR + 1];
+    float unx[NPAR + 1], unz[NPAR + 1], curv_num[NPAR + 1];
+    float curv_den[NPAR + 1], curv[NPAR + 1], fst_x[NPAR + 1];
+    float fst_z[NPAR + 1];
+};
+
 struct common_cells {
     int nc[2][NCT_MAX + 1];
     int nc_keep[NCT_MAX + 1];
@@ -80,5 +91,9 @@ extern struct common_part_bc FORTRAN_NAME(part_bc);
 extern struct common_part_i FORTRAN_NAME(part_i);
 extern struct common_cells FORTRAN_NAME(cells);
 extern struct sph_dumps FORTRAN_NAME(dumps);
+extern struct sph_msph_i FORTRAN_NAME(msph_i);
+extern struct sph_msph_r FORTRAN_NAME(msph_r);
+extern struct common_msph_pi FORTRAN_NAME(msph_pi);
+extern struct common_msph_pr FORTRAN_NAME(msph_pr);
 
 #endif

@@ -13,7 +13,9 @@ enum {
     NB_MAX = 12000,   /* boundary particles: nb < NB_MAX */
     NCT_MAX = 30000,  /* cells */
     NPLINK_MAX = 120, /* particles of one kind in one cell */
-    NDUMP_MAX = 64
+    NDUMP_MAX = 64,
+    NREGION_MAX = 32, /* Micro-SPH phase regions */
+    NPHASE_MAX = 8    /* Micro-SPH phases */
 };
 
 struct sph_indat_i { /* COMMON /indat_i/ */
@@ -62,6 +64,21 @@ struct sph_step_i { /* COMMON /step_i/ */
 
 struct sph_step_r { /* COMMON /step_r/ */
     float time, visc_dt, dt1, dt2, dtnew, E_acc, D_acc;
+};
+
+struct sph_msph_i { /* COMMON /msph_i/ (Micro-SPH) */
+    int i_microsph, nphase, icolour_phase, i_adhesion_model, nregion;
+    int i_visc_phases;
+    int iregion_phase[NREGION_MAX], iregion_kind[NREGION_MAX];
+    int iregion_line[NREGION_MAX];
+};
+
+struct sph_msph_r { /* COMMON /msph_r/ (Micro-SPH) */
+    float sigma_st, eps_n, gamma_coh, body_fx, body_fz;
+    float clabel_min, clabel_max;
+    float visc_phase[NPHASE_MAX], beta_phase[NPHASE_MAX];
+    float region_val[NREGION_MAX][4]; /* region_val(1:4, k) */
+    float dt_capillary, dt_viscous, visc_pair, h_adh, adh_c1, adh_c2;
 };
 
 struct sph_dumps { /* COMMON /dumps/ */

@@ -22,7 +22,9 @@ static int particle_floats(struct sph_state *s, float **list[64])
                    &s->tau_xx,     &s->tau_xz,     &s->tau_zz,   &s->vort_a,
                    &s->vort_b,     &s->sum_wab,    &s->rhop_sum, &s->beta0_MLS,
                    &s->beta1x_MLS, &s->beta1z_MLS, &s->ax_dump,  &s->az_dump,
-                   &s->ar_dump};
+                   &s->ar_dump,    &s->colour,     &s->anx,      &s->anz,
+                   &s->anorm,      &s->unx,        &s->unz,      &s->curv_num,
+                   &s->curv_den,   &s->curv,       &s->fst_x,    &s->fst_z};
     int n = (int)(sizeof a / sizeof a[0]);
     memcpy(list, a, sizeof a);
     return n;
@@ -45,6 +47,8 @@ int sph_state_init(struct sph_state *s)
     s->si = &s->own->si;
     s->sr = &s->own->sr;
     s->du = &s->own->du;
+    s->mi = &s->own->mi;
+    s->mr = &s->own->mr;
     s->dynamic = 1;
     s->np_cap = -1;
     s->nb_cap = -1;
@@ -67,6 +71,9 @@ static void free_particles(struct sph_state *s)
     free(s->zo);
     free(s->A_MLS);
     free(s->iflag);
+    free(s->iphase);
+    free(s->i_interface);
+    s->iphase = s->i_interface = NULL;
     s->xp = s->zp = s->xo = s->zo = NULL;
     s->A_MLS = NULL;
     s->iflag = NULL;
@@ -122,6 +129,8 @@ int sph_state_reserve(struct sph_state *s, int np, int nb)
     fail |= (s->zo = calloc(n1, sizeof(xz_t))) == NULL;
     fail |= (s->A_MLS = calloc(6 * n1, sizeof(float))) == NULL;
     fail |= (s->iflag = calloc(n1, sizeof(int))) == NULL;
+    fail |= (s->iphase = calloc(n1, sizeof(int))) == NULL;
+    fail |= (s->i_interface = calloc(n1, sizeof(int))) == NULL;
     float **b[] = {&s->xnb, &s->znb,         &s->tnx,
                    &s->tnz, &s->deltap_back, &s->deltap_fwd};
     for (size_t k = 0; k < sizeof b / sizeof b[0]; k++)

@@ -26,6 +26,8 @@ struct sph_scalars { /* storage of the scalar blocks in msph */
     struct sph_step_i si;
     struct sph_step_r sr;
     struct sph_dumps du;
+    struct sph_msph_i mi;
+    struct sph_msph_r mr;
 };
 
 struct sph_state {
@@ -40,6 +42,8 @@ struct sph_state {
     struct sph_step_i *si;
     struct sph_step_r *sr;
     struct sph_dumps *du;
+    struct sph_msph_i *mi; /* Micro-SPH options (/msph_i/, /msph_r/) */
+    struct sph_msph_r *mr;
 
     /* particle arrays, index 1..np (COMMON /part_xz/, /part_r/, ...) */
     xz_t *xp, *zp, *xo, *zo;
@@ -54,6 +58,10 @@ struct sph_state {
     float *beta0_MLS, *beta1x_MLS, *beta1z_MLS;
     float *ax_dump, *az_dump, *ar_dump;
     int *iflag;
+    /* Micro-SPH per particle (COMMON /msph_pi/, /msph_pr/) */
+    int *iphase, *i_interface;
+    float *colour, *anx, *anz, *anorm, *unx, *unz;
+    float *curv_num, *curv_den, *curv, *fst_x, *fst_z;
     /* boundary arrays, index 1..nb (COMMON /part_bc/, /part_i/) */
     float *xnb, *znb, *tnx, *tnz, *deltap_back, *deltap_fwd;
     int *iBP_prev, *iBP_next;

@@ -16,7 +16,15 @@ c     build linked one celij_BC_* file instead (spec deck-format.md 7).
          endif
       else if (iwhat .eq. 2) then
          call pre_celij_Shepard_2D(j1, j2, lx2)
-      else
+      else if (iwhat .le. 4) then
          call pre_celij_MLS_2D(iwhat - 2, j1, j2, lx2)
+      else if (iwhat .eq. 5) then
+         call color_cal_celij(j1, j2, lx2)
+      else if (iwhat .eq. 6) then
+         call norm_cal_celij(j1, j2, lx2)
+      else if (iwhat .eq. 7) then
+         call div_cal_celij(j1, j2, lx2)
+      else
+         call coh_cal_celij(j1, j2, kind_p1, ini_kind_p2, lx2)
       endif
       end

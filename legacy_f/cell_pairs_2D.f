@@ -8,18 +8,22 @@ c       visits of every cell, then (x-periodic runs) the wrap-around
 c       visits of ac_periodic_2D.
 c     iwhat selects what a visited pair does: 1 force evaluation
 c     (celij_2D / self_2D by boundary treatment), 2 Shepard filter,
-c     3 and 4 the two MLS passes.  The filters only use fluid pairs
-c     (17.14), so for them pass A and the boundary partners, which
-c     contribute nothing, are not visited.
+c     3 and 4 the two MLS passes, 5 colour, 6 normal, 7 curvature,
+c     8 adhesion and cohesion (Micro-SPH).  The filters and the colour,
+c     normal and curvature passes only use fluid pairs (17.14,
+c     microsph.md 2), so for them pass A and the boundary partners,
+c     which contribute nothing, are not visited.
       subroutine cell_pairs_2D(iwhat)
       include 'common.2D'
       integer iwhat
       integer kind_p1, kind_first, ini_kind_p2, lx, lz, lx2, j1, j2
+      logical fluid_only
 
+      fluid_only = iwhat .ge. 2 .and. iwhat .le. 7
       kind_first = 1
-      if (iwhat .gt. 1) kind_first = 2
+      if (fluid_only) kind_first = 2
       do kind_p1 = kind_first, 2
-         if (kind_p1 .eq. 1 .or. iwhat .gt. 1) then
+         if (kind_p1 .eq. 1 .or. fluid_only) then
             ini_kind_p2 = 2
          else
             ini_kind_p2 = 1

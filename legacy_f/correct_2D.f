@@ -1,8 +1,8 @@
 c     correct_2D -- after a force evaluation: gravity for fluid
-c     particles still in the domain, the XSPH-corrected advection
-c     velocity, and (SPS model only) the sub-particle-scale stress
-c     divided by rho for the next force evaluation.
-c     Spec algorithm.md 6, 17.10.
+c     particles still in the domain (and the Micro-SPH body force), the
+c     XSPH-corrected advection velocity, and (SPS model only) the
+c     sub-particle-scale stress divided by rho for the next force
+c     evaluation.  Spec algorithm.md 6, 17.10; microsph.md 4.
       subroutine correct_2D
       include 'common.2D'
       integer i
@@ -15,6 +15,14 @@ c     Spec algorithm.md 6, 17.10.
          xdot(i) = up(i) + ux(i)
          zdot(i) = wp(i) + wx(i)
       enddo
+      if (i_microsph .eq. 1) then
+c        the Micro-SPH body force per unit mass (microsph.md 4)
+         do i = nb + 1, np
+            fl = real(iflag(i))
+            udot(i) = udot(i) + body_fx*fl
+            wdot(i) = wdot(i) + body_fz*fl
+         enddo
+      endif
 
       if (i_viscos .eq. 3) then
          do i = nb + 1, np

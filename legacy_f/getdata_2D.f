@@ -1,7 +1,8 @@
-c     getdata_2D -- start-up of the solver: reads INDAT, the particle
-c     file (IPART, or PART_<ngrab> on a restart), NORMALS.init
-c     (Monaghan boundaries) and the moving-object files, validates
-c     them, and sets the derived constants and the cell grid.
+c     getdata_2D -- start-up of the solver: reads INDAT, the Micro-SPH
+c     options (MICROSPH, when present), the particle file (IPART, or
+c     PART_<ngrab> on a restart), NORMALS.init (Monaghan boundaries) and
+c     the moving-object files, validates them, and sets the derived
+c     constants, the cell grid and the phases.
 c     Spec algorithm.md 2, 17.1; file-formats.md 2, 4.6.
       subroutine getdata_2D
       include 'common.2D'
@@ -71,6 +72,7 @@ c     Spec algorithm.md 2, 17.1; file-formats.md 2, 4.6.
      &     ndt_DBCPerform)
       close(iu)
       call check_indat_2D
+      call read_microsph_2D
 
 c     ---- constants needed while reading the particles ----
       cs0 = sqrt(gamma*B/rho0)
@@ -185,8 +187,10 @@ c     ---- derived constants, in the legacy order (17.1) ----
       endif
       eta = 0.1*h
       eta2 = eta*eta
-      grx = 0.
-      grz = -9.81
+      if (i_microsph .eq. 0) then
+         grx = 0.
+         grz = -9.81
+      endif
 
 c     ---- domain and cell grid ----
       xmin = xp(1)
@@ -239,6 +243,8 @@ c     ---- domain and cell grid ----
      &     i10, ' cells of side 2h exceeds the legacy limit of ', i6,
      &     ' cells (or is empty)')
 
+      if (i_microsph .eq. 1) call color_index
+      if (i_microsph .eq. 1) call check_dt_microsph_2D
       call getdata_dumps_2D
       write(6, *) 'np, nb, nbf = ', np, nb, nbf
       write(6, *) 'h = ', h, ' dt = ', dt

@@ -64,6 +64,7 @@ c     velocity-gradient sums (needed by the SPS model only)
       endif
 
 c     viscosity (adds its own terms to ax, az)
+      if (i_visc_phases .eq. 1) call pair_viscosity_2D(i, j)
       call viscosity_2D(i, j, drx, drz, rr2, dux, dwz, frx, frz, dot,
      &     rhobar, robar, cbar, termi, termj)
 

@@ -64,6 +64,7 @@ c        ---- fluid - fluid ----
             dwdz(j) = dwdz(j) - dwz*gz
          endif
 
+         if (i_visc_phases .eq. 1) call pair_viscosity_2D(i, j)
          call viscosity_2D(i, j, drx, drz, rr2, dux, dwz, frx, frz,
      &        dot, rhobar, robar, cbar, termi, termj)
 

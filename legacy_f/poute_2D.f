@@ -2,7 +2,8 @@ c     poute_2D -- writes one particle snapshot: PART_<ngrab> (ikind 1),
 c     DETPART_<ngrabdet> (ikind 2) or EPART (ikind 3), np lines
 c     7E16.8 of x, z, u, w, rho, p, m; appends the DT line (DT is
 c     created by SPHYSICS_2D); rewrites Floating_Bodies.RESTART; with
-c     i_vort = 1 writes VORT_<ngrab> for PART snapshots.
+c     i_vort = 1 writes VORT_<ngrab> for PART snapshots; with Micro-SPH
+c     options the side file of poute_microsph_2D.
 c     Spec file-formats.md 3.1-3.3, 3.6.
       subroutine poute_2D(ikind)
       include 'common.2D'
@@ -42,6 +43,8 @@ c     Spec file-formats.md 3.1-3.3, 3.6.
          enddo
          close(iu)
       endif
+
+      if (i_microsph .eq. 1) call poute_microsph_2D(ikind)
 
       open(iu, file = 'Floating_Bodies.RESTART', status = 'replace')
       write(iu, *) 0

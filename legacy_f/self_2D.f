@@ -12,7 +12,15 @@ c     celij_2D.
          endif
       else if (iwhat .eq. 2) then
          call pre_self_Shepard_2D(j1)
-      else
+      else if (iwhat .le. 4) then
          call pre_self_MLS_2D(iwhat - 2, j1)
+      else if (iwhat .eq. 5) then
+         call color_cal_selfij(j1)
+      else if (iwhat .eq. 6) then
+         call norm_cal_selfij(j1)
+      else if (iwhat .eq. 7) then
+         call div_cal_selfij(j1)
+      else
+         call coh_cal_selfij(j1, kind_p1)
       endif
       end

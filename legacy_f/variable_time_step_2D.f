@@ -1,8 +1,9 @@
 c     variable_time_step_2D -- CFL time step from the last force
 c     evaluation: dt1 from the largest SPH acceleration (found without
 c     gravity, gravity then added), dt2 from the largest sound speed
-c     and the viscous monitor visc_dt; dtnew = CFL*min(dt1, dt2).
-c     Spec algorithm.md 10, 17.11.
+c     and the viscous monitor visc_dt; dtnew = CFL*min(dt1, dt2), with
+c     Micro-SPH options also below the capillary and viscous limits.
+c     Spec algorithm.md 10, 17.11; microsph.md 4.
       subroutine variable_time_step_2D
       include 'common.2D'
       integer i, i_max, i1
@@ -25,7 +26,16 @@ c     Spec algorithm.md 10, 17.11.
          if (cs(i) .ge. cs_max) cs_max = cs(i)
       enddo
 
-      if (i_max .gt. 0) then
+      if (i_microsph .eq. 1) then
+c        Micro-SPH: the body force enters like gravity (microsph.md 4)
+         if (i_max .gt. 0) then
+            y = (ax(i_max) + grx + body_fx)*(ax(i_max) + grx + body_fx)
+     &        + (az(i_max) + grz + body_fz)*(az(i_max) + grz + body_fz)
+         else
+            y = (grx + body_fx)*(grx + body_fx)
+     &        + (grz + body_fz)*(grz + body_fz)
+         endif
+      else if (i_max .gt. 0) then
          y = (ax(i_max) + grx)*(ax(i_max) + grx)
      &     + (az(i_max) + grz)*(az(i_max) + grz)
       else
@@ -39,4 +49,9 @@ c     Spec algorithm.md 10, 17.11.
          dt2 = dt1
       endif
       dtnew = CFL_number*min(dt1, dt2)
+      if (i_microsph .eq. 1) then
+c        capillary and viscous limits (thesis Eq. 30, microsph.md 4)
+         if (dt_capillary .gt. 0.) dtnew = min(dtnew, dt_capillary)
+         if (dt_viscous .gt. 0.) dtnew = min(dtnew, dt_viscous)
+      endif
       end

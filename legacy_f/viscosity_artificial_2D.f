@@ -1,7 +1,8 @@
 c     viscosity_artificial_2D -- Monaghan artificial viscosity for the
 c     pair (i, j): adds -m_j Pi grad W to particle i and +m_i Pi grad W
 c     to particle j and returns the energy terms termi, termj.
-c     Spec algorithm.md 5.5 and 17.7 (alpha = viscos_val).
+c     Spec algorithm.md 5.5 and 17.7 (alpha = visc_pair: viscos_val, or
+c     the pair's Micro-SPH phase value).
       subroutine viscosity_artificial_2D(i, j, drx, drz, rr2, dux, dwz,
      &     frx, frz, dot, rhobar, robar, cbar, termi, termj)
       include 'common.2D'
@@ -13,7 +14,7 @@ c     Spec algorithm.md 5.5 and 17.7 (alpha = viscos_val).
 
       if (dot .le. 0.) then
          amubar  = h*dot/(rr2 + eta2)
-         pi_visc = -(viscos_val*cbar*amubar/rhobar)
+         pi_visc = -(visc_pair*cbar*amubar/rhobar)
       else
          pi_visc = 0.
       endif

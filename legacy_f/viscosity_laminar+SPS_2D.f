@@ -22,7 +22,7 @@ c     tau_zz are the stresses divided by rho from correct_2D.
       ax(j) = ax(j) - pm(i)*sps_x
       az(j) = az(j) - pm(i)*sps_z
 
-      temp_i = 2.*viscos_val*robar*((drx*frx + drz*frz)/(rr2 + eta2))
+      temp_i = 2.*visc_pair*robar*((drx*frx + drz*frz)/(rr2 + eta2))
       temp_j = temp_i
       ax(i) = ax(i) + pm(j)*temp_i*dux
       az(i) = az(i) + pm(j)*temp_i*dwz

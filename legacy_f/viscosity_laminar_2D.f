@@ -1,5 +1,6 @@
 c     viscosity_laminar_2D -- laminar viscosity of Lo and Shao for the
-c     pair (i, j) (nu = viscos_val).  Spec algorithm.md 5.5 and 17.7:
+c     pair (i, j) (nu = visc_pair: viscos_val, or the pair's Micro-SPH
+c     phase value).  Spec algorithm.md 5.5 and 17.7:
 c     the factor K is formed in the XZ kind and stored once in single.
       subroutine viscosity_laminar_2D(i, j, drx, drz, rr2, dux, dwz,
      &     frx, frz, dot, rhobar, robar, cbar, termi, termj)
@@ -10,7 +11,7 @@ c     the factor K is formed in the XZ kind and stored once in single.
       real termi, termj
       real temp_i, temp_j
 
-      temp_i = 2.*viscos_val*robar*((drx*frx + drz*frz)/(rr2 + eta2))
+      temp_i = 2.*visc_pair*robar*((drx*frx + drz*frz)/(rr2 + eta2))
       temp_j = temp_i
       ax(i) = ax(i) + pm(j)*temp_i*dux
       az(i) = az(i) + pm(j)*temp_i*dwz

@@ -1,8 +1,9 @@
 /* cell_pairs_2d.c -- pass A from boundary cells (partner fluid), pass B
  * from fluid cells (partners boundary, then fluid); in a pass the cells
  * row by row with the visits E, N, NW, NE, then every cell's self visit,
- * then the x-periodic wrap-around visits.  The filters use fluid pairs
- * only (17.14), so for them pass A and the boundary partners, which add
+ * then the x-periodic wrap-around visits.  The filters and the Micro-SPH
+ * colour, normal and curvature passes use fluid pairs only (17.14,
+ * microsph.md 2), so for them pass A and the boundary partners, which add
  * nothing, are not visited (spec algorithm.md 5.2, 12; twin of
  * legacy_f/cell_pairs_2D.f). */
 #include "cell_pairs_2d.h"
@@ -14,8 +15,9 @@
 void cell_pairs_2d(struct sph_state *s, int iwhat)
 {
     int ncx = s->gi->ncx, ncz = s->gi->ncz, nct = s->gi->nct;
-    for (int kind_p1 = iwhat > 1 ? 2 : 1; kind_p1 <= 2; kind_p1++) {
-        int ini_kind_p2 = (kind_p1 == 1 || iwhat > 1) ? 2 : 1;
+    int fluid_only = iwhat >= 2 && iwhat <= 7;
+    for (int kind_p1 = fluid_only ? 2 : 1; kind_p1 <= 2; kind_p1++) {
+        int ini_kind_p2 = (kind_p1 == 1 || fluid_only) ? 2 : 1;
         for (int lz = 1; lz <= ncz; lz++) {
             for (int lx = 1; lx <= ncx; lx++) {
                 int j1 = lx + (lz - 1) * ncx;

@@ -6,7 +6,8 @@
 
 #include "sph_state.h"
 
-/* iwhat: 1 force evaluation, 2 Shepard filter, 3 and 4 the MLS passes */
+/* iwhat: 1 force evaluation, 2 Shepard filter, 3 and 4 the MLS passes,
+ * 5 colour, 6 normal, 7 curvature, 8 adhesion and cohesion (Micro-SPH) */
 void cell_pairs_2d(struct sph_state *s, int iwhat);
 
 #endif

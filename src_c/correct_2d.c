@@ -17,6 +17,14 @@ void correct_2d(struct sph_state *s)
         s->xdot[i] = s->up[i] + s->ux[i];
         s->zdot[i] = s->wp[i] + s->wx[i];
     }
+    if (s->mi->i_microsph == 1) {
+        /* the Micro-SPH body force per unit mass (microsph.md 4) */
+        for (int i = nb + 1; i <= np; i++) {
+            float fl = (float)s->iflag[i];
+            s->udot[i] = s->udot[i] + s->mr->body_fx * fl;
+            s->wdot[i] = s->wdot[i] + s->mr->body_fz * fl;
+        }
+    }
     if (s->ii->i_viscos != 3)
         return;
     for (int i = nb + 1; i <= np; i++) {

@@ -1,10 +1,17 @@
-/* forces_2d.c -- limits, cell lists, pair loop, body force (spec
- * algorithm.md 9; twin of legacy_f/forces_2D.f). */
+/* forces_2d.c -- limits, cell lists, pair loop, body force; with
+ * Micro-SPH options the colour, normal and curvature passes before the
+ * pair loop and the surface-tension and adhesion accelerations after it
+ * (spec algorithm.md 9, microsph.md 4; twin of legacy_f/forces_2D.f). */
 #include "forces_2d.h"
 
 #include "ac_2d.h"
 #include "check_limits_2d.h"
+#include "cohesion_function.h"
+#include "color_function.h"
 #include "correct_2d.h"
+#include "div_function.h"
+#include "fcurv_function.h"
+#include "norm_function.h"
 #include "rebuild_cells_2d.h"
 
 int forces_2d(struct sph_state *s)
@@ -14,7 +21,17 @@ int forces_2d(struct sph_state *s)
         st = rebuild_cells_2d(s);
     if (st != MSPH_OK)
         return st;
+    int msph = s->mi->i_microsph == 1;
+    if (msph) {
+        color_function(s);
+        norm_function(s);
+        div_function(s);
+    }
     ac_2d(s);
+    if (msph) {
+        fcurv_function(s);
+        cohesion_function(s);
+    }
     correct_2d(s);
     return MSPH_OK;
 }

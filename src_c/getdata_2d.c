@@ -1,17 +1,20 @@
 /* getdata_2d.c -- INDAT (47 values, one per line, list-directed), the
- * restart information, the particles with p and c recomputed by the EoS,
- * the Monaghan normals, the object files; then the derived constants in
- * the legacy order and the domain and cell grid (spec algorithm.md 2,
- * 17.1; twin of legacy_f/getdata_2D.f). */
+ * Micro-SPH options (MICROSPH), the restart information, the particles with p
+ * and c recomputed by the EoS, the Monaghan normals, the object files; then the
+ * derived constants in the legacy order and the domain and cell grid (spec
+ * algorithm.md 2, 17.1; twin of legacy_f/getdata_2D.f). */
 #include "getdata_2d.h"
 
 #include <math.h>
 #include <stdlib.h>
 
+#include "check_dt_microsph_2d.h"
 #include "check_indat_2d.h"
+#include "color_index.h"
 #include "eos_update.h"
 #include "getdata_dumps_2d.h"
 #include "list_directed.h"
+#include "read_microsph_2d.h"
 #include "read_normals_2d.h"
 #include "read_objects_2d.h"
 #include "read_particles_2d.h"
@@ -157,8 +160,10 @@ static void constants(struct sph_state *s)
     }
     cr->eta = 0.1f * h;
     cr->eta2 = cr->eta * cr->eta;
-    cr->grx = 0.0f;
-    cr->grz = -9.81f;
+    if (s->mi->i_microsph == 0) {
+        cr->grx = 0.0f;
+        cr->grz = -9.81f;
+    }
 }
 
 /* domain, container limits and cell grid (2 item 11, 17.1) */
@@ -231,7 +236,8 @@ static int grid(struct sph_state *s)
 int getdata_2d(struct sph_state *s)
 {
     int st = read_indat(s);
-    if (st != MSPH_OK || (st = check_indat_2d(s)) != MSPH_OK)
+    if (st != MSPH_OK || (st = check_indat_2d(s)) != MSPH_OK ||
+        (st = read_microsph_2d(s)) != MSPH_OK)
         return st;
     struct sph_indat_i *ii = s->ii;
     struct sph_indat_r *ir = s->ir;
@@ -301,6 +307,9 @@ int getdata_2d(struct sph_state *s)
 
     constants(s);
     if ((st = grid(s)) != MSPH_OK)
+        return st;
+    if (s->mi->i_microsph == 1 && ((st = color_index(s)) != MSPH_OK ||
+                                   (st = check_dt_microsph_2d(s)) != MSPH_OK))
         return st;
     getdata_dumps_2d(s);
     return MSPH_OK;

@@ -7,6 +7,7 @@
 #define PAIR_DALRYMPLE_2D_H
 
 #include "pair_prepare.h"
+#include "pair_viscosity_2d.h"
 #include "viscosity_2d.h"
 
 static inline __attribute__((always_inline)) void
@@ -19,6 +20,8 @@ pair_dalrymple_2d(struct sph_state *s, int i, int j, xz_t drx, xz_t drz,
     if (s->ii->i_viscos == 3)
         pair_gradients(s, &q);
     float termi, termj;
+    if (s->mi->i_visc_phases == 1)
+        pair_viscosity_2d(s, i, j);
     viscosity_2d(s, &q, &termi, &termj);
     pair_energy(s, &q, pmp, termi, termj);
     pair_continuity(s, &q);

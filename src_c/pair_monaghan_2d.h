@@ -9,6 +9,7 @@
 
 #include "monaghanbc_2d.h"
 #include "pair_prepare.h"
+#include "pair_viscosity_2d.h"
 #include "viscosity_2d.h"
 
 /* wall friction factor (V_f nu_w) (r.grad W)/(r^2 + eta^2) of fluid f */
@@ -33,6 +34,8 @@ pair_monaghan_2d(struct sph_state *s, int i, int j, xz_t drx, xz_t drz,
         if (s->ii->i_viscos == 3)
             pair_gradients(s, &q);
         float termi, termj;
+        if (s->mi->i_visc_phases == 1)
+            pair_viscosity_2d(s, i, j);
         viscosity_2d(s, &q, &termi, &termj);
         pair_continuity(s, &q);
         pair_energy(s, &q, pmp, termi, termj);

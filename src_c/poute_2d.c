@@ -12,6 +12,7 @@
 
 #include "atomic_file.h"
 #include "fortran_format.h"
+#include "poute_microsph_2d.h"
 
 static int io_error(struct sph_state *s, const char *name, const char *what)
 {
@@ -92,6 +93,9 @@ int poute_2d(struct sph_state *s, int ikind)
         if ((st = write_vorticity(s, vname)) != MSPH_OK)
             return st;
     }
+
+    if (s->mi->i_microsph == 1 && (st = poute_microsph_2d(s, ikind)) != MSPH_OK)
+        return st;
 
     atomic_file fb;
     if (atomic_open(&fb, "Floating_Bodies.RESTART", &s->err) != MSPH_OK)

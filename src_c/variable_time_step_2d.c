@@ -22,7 +22,13 @@ void variable_time_step_2d(struct sph_state *s)
             cs_max = s->cs[i];
     }
     float y;
-    if (i_max > 0) {
+    if (s->mi->i_microsph == 1) {
+        /* Micro-SPH: the body force enters like gravity (microsph.md 4) */
+        float bx = s->mr->body_fx, bz = s->mr->body_fz;
+        float gx = i_max > 0 ? s->ax[i_max] + cr->grx + bx : cr->grx + bx;
+        float gz = i_max > 0 ? s->az[i_max] + cr->grz + bz : cr->grz + bz;
+        y = gx * gx + gz * gz;
+    } else if (i_max > 0) {
         float gx = s->ax[i_max] + cr->grx, gz = s->az[i_max] + cr->grz;
         y = gx * gx + gz * gz;
     } else {
@@ -37,4 +43,12 @@ void variable_time_step_2d(struct sph_state *s)
     else
         sr->dt2 = sr->dt1;
     sr->dtnew = s->ir->CFL_number * (sr->dt1 < sr->dt2 ? sr->dt1 : sr->dt2);
+    if (s->mi->i_microsph == 1) {
+        /* capillary and viscous limits (thesis Eq. 30, microsph.md 4) */
+        const struct sph_msph_r *mr = s->mr;
+        if (mr->dt_capillary > 0.0f && mr->dt_capillary < sr->dtnew)
+            sr->dtnew = mr->dt_capillary;
+        if (mr->dt_viscous > 0.0f && mr->dt_viscous < sr->dtnew)
+            sr->dtnew = mr->dt_viscous;
+    }
 }

@@ -10,7 +10,7 @@ void viscosity_artificial_2d(struct sph_state *s, const struct sph_pair *q,
     float pi_visc;
     if (q->dot <= 0.0f) {
         float amubar = s->ir->h * q->dot / (q->rr2 + s->cr->eta2);
-        pi_visc = -(s->ir->viscos_val * q->cbar * amubar / q->rhobar);
+        pi_visc = -(s->mr->visc_pair * q->cbar * amubar / q->rhobar);
     } else {
         pi_visc = 0.0f;
     }

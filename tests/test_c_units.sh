@@ -48,6 +48,17 @@ for k in 4 8; do
   done
 done
 
+# the Micro-SPH passes against all pairs
+SRCS=$(ls src_c/*.c | grep -v -E '/(msph|msph_solve)\.c$')
+for k in 4 8; do
+  $CC -DMSPH_XZ_KIND=$k tests/unit/test_msph_allpairs.c $SRCS compat/sph_state.c $COMPAT -lm -o "$w/msphpairs$k" 2> "$w/cc.log" ||
+    { fail "xz$k Micro-SPH all-pairs test: does not compile: $(head -3 "$w/cc.log")"; continue; }
+  for d in s10 s11; do
+    "$REPO/tests/tools/run_case.sh" inputs/short/${d}_*.txt "$w/mp" > /dev/null 2>&1 || { fail "run of $d"; continue; }
+    (cd "$w/mp" && "$w/msphpairs$k") | sed "s/^\(PASS\|FAIL\) /\1 xz$k $d /"
+  done
+done
+
 # COMMON layout
 for k in 4 8; do
   mkdir -p "$w/lay$k"

@@ -22,7 +22,7 @@ deck_of() { ls inputs/short/"$1"_*.txt; }
 declare -A MAP=(
   [kernel_gaussian_2d]="s01" [kernel_quadratic_2d]="s02" [kernel_cubic_2d]="s03 s05"
   [kernel_wendland5_2d]="s04 s06" [kernel_2d]="s01 s02 s03 s04"
-  [viscosity_artificial_2d]="s01 s04" [viscosity_laminar_2d]="s02 s05"
+  [viscosity_artificial_2d]="s01 s04 s11" [viscosity_laminar_2d]="s02 s05 s10"
   [viscosity_laminar_sps_2d]="s03" [viscosity_2d]="s01 s02 s03"
   [step_verlet_2d]="s02 s08" [step_symplectic_2d]="s03 s05" [step_predictor_corrector_2d]="s01 s04"
   [densityfilter_shepard_2d]="s02 s03" [pre_celij_shepard_2d]="s02 s03" [pre_self_shepard_2d]="s02 s03"
@@ -32,8 +32,17 @@ declare -A MAP=(
   [read_normals_2d]="s04" [updatenormals_2d]="s04 s08"
   [celij_bc_dalrymple_2d]="s01 s05" [self_bc_dalrymple_2d]="s01 s05"
   [periodicitycorrection_2d]="s05" [ac_periodic_2d]="s05" [check_limits_wrap_2d]="s05"
-  [read_restart_2d]="s07" [poute_2d]="s06 s07" [sphysics_2d]="s06 s07" [getdata_2d]="s04 s07"
-  [correct_2d]="s03 s04"
+  [read_restart_2d]="s07 s11" [poute_2d]="s06 s07 s10" [sphysics_2d]="s06 s07" [getdata_2d]="s04 s07 s11"
+  [correct_2d]="s03 s04 s10"
+  [color_index]="s10 s11" [read_microsph_2d]="s10 s11" [check_dt_microsph_2d]="s10 s11"
+  [color_function]="s10 s11" [color_cal_celij]="s10 s11" [color_cal_selfij]="s10 s11"
+  [norm_function]="s10 s11" [norm_cal_celij]="s10 s11" [norm_cal_selfij]="s10 s11"
+  [div_function]="s10 s11" [div_cal_celij]="s10 s11" [div_cal_selfij]="s10 s11"
+  [fcurv_function]="s10 s11" [cohesion_function]="s10 s11" [coh_cal_celij]="s10 s11"
+  [coh_cal_selfij]="s10 s11" [adhesion_kernel]="s10 s11" [pair_viscosity_2d]="s10 s11"
+  [poute_microsph_2d]="s10 s11"
+  [forces_2d]="s04 s05 s10" [cell_pairs_2d]="s04 s05 s10" [celij_2d]="s04 s05 s10"
+  [self_2d]="s04 s05 s10" [variable_time_step_2d]="s04 s05 s10"
 )
 
 # check_hybrid NAME "MODULES" "DECKS": build, run each deck, compare

@@ -17,6 +17,7 @@ esac
 w=$(tmpdir); trap 'rm -rf "$w"' EXIT
 "$REPO/tests/tools/run_case.sh" "$REPO/inputs/short/s01_gaussian_pc_artificial.txt" "$w/base" >/dev/null
 "$REPO/tests/tools/run_case.sh" "$REPO/inputs/short/s04_wendland_pc_mls_monaghan.txt" "$w/mbase" >/dev/null
+"$REPO/tests/tools/run_case.sh" "$REPO/inputs/short/s10_microsph_disc_cubic_pc_laminar_periodic.txt" "$w/msbase" >/dev/null
 
 # case NAME BASE LEGACY-REGEX MSPH-REGEX SETUP-COMMAND
 case_() {
@@ -59,5 +60,23 @@ case_ restart_garbage  $S 'RESTART line 1: itime, time, ngrab, dt: not in the la
 case_ restart_no_part  $S 'PART_0007: particles: cannot open' 'PART_0007: particles: cannot open' 'sed -i "37s/.*/           1/" INDAT; printf "%8d%16.8E%8d%16.8E\n" 100 0.05 7 1e-4 > RESTART'
 case_ normals_missing  $M 'NORMALS.init: cannot open' 'NORMALS.init: cannot open' 'rm NORMALS.init'
 case_ normals_badlink  $M 'NORMALS.init line 3: previous/next neighbour: must lie' 'NORMALS.init line 3: previous/next neighbour: must lie' 'sed -i "3s/^\(.\{48\}\).\{6\}/\1  9999/" NORMALS.init'
+# the Micro-SPH options file (docs/microsph.md "The MICROSPH file")
+U="$w/msbase"
+ms_both() { case_ "$1" "$U" "$2" "$2" "$3"; }
+ms_both microsph_negative_sigma 'MICROSPH line 3: sigma: must not be negative' 'sed -i "3s/.*/ sigma  -1.0/" MICROSPH'
+ms_both microsph_model       'MICROSPH line 5: adhesion_model: must be 1 or 2' 'sed -i "5s/.*/ adhesion_model 3/" MICROSPH'
+ms_both microsph_keyword     'MICROSPH line 4: eps_n: expected "eps_n values..."' 'sed -i "4s/eps_n/eps_m/" MICROSPH'
+ms_both microsph_nonnumber   'MICROSPH line 6: gamma: expected "gamma values..."' 'sed -i "6s/.*/ gamma lots/" MICROSPH'
+ms_both microsph_truncated   'MICROSPH line 12: nregion: missing' 'head -11 MICROSPH > x && mv x MICROSPH'
+ms_both microsph_nphase      'MICROSPH line 1: nphase: must lie in 1..8' 'sed -i "1s/.*/ nphase 9/" MICROSPH'
+ms_both microsph_region_kind 'MICROSPH line 13: region kind: must be 1 \(rectangle\) or 2 \(circle\)' 'sed -i "13s/^\( *region *[0-9]* *\)[0-9]/\13/" MICROSPH'
+ms_both microsph_region_phase 'MICROSPH line 14: region phase: must lie in 1..nphase' 'sed -i "14s/^ *region *[0-9]*/ region 7/" MICROSPH'
+ms_both microsph_empty_phase 'MICROSPH line 13: phase 2: no fluid particle is in this phase' 'sed -i "13s/.*/ region 2 1 0.001 0.002 0.001 0.002/" MICROSPH'
+ms_both microsph_monaghan_g0 'MICROSPH line 7: gravity: repulsive \(Monaghan\) boundaries need g_z' 'sed -i "5s/.*/  1/" INDAT; sed -i "7s/.*/ gravity 0 0/" MICROSPH'
+ms_both microsph_restart_cpart 'CPART_0003: phases: cannot open the file, needed to restart' 'sed -i "37s/.*/           1/" INDAT; rm CPART_0003'
+ms_both microsph_restart_phase 'CPART_0003 line 5: phase: missing or out of range' 'sed -i "37s/.*/           1/" INDAT; sed -i "5s/^.../  9/" CPART_0003'
+# the limits computed by hand from INDAT's h = 3.67695503E-02: 0.25 sqrt(1000 h^3/(2 pi 50)) = 3.144833e-3, 0.125 h^2/0.05 = 3.379999e-3
+ms_both microsph_dt_capillary 'INDAT line 30: dt: 0.1000000 is above the capillary limit 0.25 sqrt\(rho0 h\^3/\(2 pi sigma\)\) = 0.3144833E-02$' 'sed -i "30s/.*/  0.1/" INDAT'
+ms_both microsph_dt_viscous  'INDAT line 30: dt: 0.1000000E-01 is above the viscous limit 0.125 h\^2/nu_max = 0.3379999E-02$' 'sed -i "30s/.*/  0.01/" INDAT; sed -i "3s/.*/ sigma 0.0/" MICROSPH'
 case_ precision_bad    $S 'precision_kind.2D line 1: XZ kind: must be 4' 'precision_kind.2D line 1: XZ kind: must be 4' 'echo "           5" > precision_kind.2D'
 exit $FAILED

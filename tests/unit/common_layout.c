@@ -39,5 +39,16 @@ void FORTRAN_NAME(check_layout)(int *nfail)
     check_true("layout /cells/ ibox(nplink,nct,1)",
                sph_cell_list(s, NCT_MAX, 1)[NPLINK_MAX] == 78, "");
     check_true("layout /dumps/ idump_steps(64)", s->du->idump_steps[63] == 30, "");
+    check_true("layout /msph_i/ i_adhesion_model", s->mi->i_adhesion_model == 2, "");
+    check_true("layout /msph_i/ iregion_line(nregion_max)",
+               s->mi->iregion_line[NREGION_MAX - 1] == 41, "");
+    check_true("layout /msph_r/ adh_c2", s->mr->adh_c2 == 0.375f, "");
+    check_true("layout /msph_r/ region_val(3,2)", s->mr->region_val[1][2] == 0.625f, "");
+    check_true("layout /msph_r/ beta_phase(nphase_max)",
+               s->mr->beta_phase[NPHASE_MAX - 1] == 0.875f, "");
+    check_true("layout /msph_pi/ iphase(npar)", s->iphase[NPAR] == 3, "");
+    check_true("layout /msph_pi/ i_interface(5)", s->i_interface[5] == 1, "");
+    check_true("layout /msph_pr/ anorm(6)", s->anorm[6] == 10.5f, "");
+    check_true("layout /msph_pr/ fst_z(npar)", s->fst_z[NPAR] == 11.5f, "");
     *nfail = unit_failures;
 }

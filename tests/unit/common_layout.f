@@ -36,6 +36,15 @@ c     msph_common_state().
       ibox(3, 5, 2) = 77
       ibox(nplink_max, nct_max, 1) = 78
       idump_steps(64) = 30
+      i_adhesion_model = 2
+      iregion_line(nregion_max) = 41
+      adh_c2 = 0.375
+      region_val(3, 2) = 0.625
+      beta_phase(nphase_max) = 0.875
+      iphase(npar) = 3
+      i_interface(5) = 1
+      anorm(6) = 10.5
+      fst_z(npar) = 11.5
       call check_layout(nfail)
       if (nfail .ne. 0) call exit(1)
       end

@@ -1,0 +1,24 @@
+/* coh_cal_selfij.c -- Fortran interop of coh_cal_selfij
+ * (legacy_f/coh_cal_selfij.f, src_c/coh_cal_selfij.c). Two weak definitions, of
+ * which a hybrid build keeps the one it needs: the Fortran symbol
+ * coh_cal_selfij_ calling the C twin (used when the module is ported: the
+ * Fortran object is not linked), and the C function coh_cal_selfij calling the
+ * Fortran routine (used when the module stays in Fortran: the C object is not
+ * linked).  See docs/porting.md. */
+#include "coh_cal_selfij.h"
+#include "common_state.h"
+#include "fortran_names.h"
+
+void FORTRAN_NAME(coh_cal_selfij)(int *j1, int *kind_p1);
+
+__attribute__((weak)) void FORTRAN_NAME(coh_cal_selfij)(int *j1, int *kind_p1)
+{
+    coh_cal_selfij(msph_common_state(), *j1, *kind_p1);
+}
+
+__attribute__((weak)) void coh_cal_selfij(struct sph_state *s, int j1,
+                                          int kind_p1)
+{
+    (void)s;
+    FORTRAN_NAME(coh_cal_selfij)(&j1, &kind_p1);
+}

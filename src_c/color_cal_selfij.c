@@ -1,0 +1,12 @@
+/* color_cal_selfij.c -- same-cell visit of cell j1 of the colour pass:
+ * pair_colour over its pairs (spec microsph.md 2, 3; twin of
+ * legacy_f/color_cal_selfij.f). */
+#include "color_cal_selfij.h"
+
+#include "cell_visit.h"
+#include "pair_msph.h"
+
+void color_cal_selfij(struct sph_state *s, int j1)
+{
+    visit_same_cell(s, j1, 2, pair_colour);
+}

@@ -1,0 +1,12 @@
+/* div_cal_celij.c -- neighbour-cell visit (j1, j2) of the curvature pass:
+ * pair_div over its pairs (spec microsph.md 2, 3; twin of
+ * legacy_f/div_cal_celij.f). */
+#include "div_cal_celij.h"
+
+#include "cell_visit.h"
+#include "pair_msph.h"
+
+void div_cal_celij(struct sph_state *s, int j1, int j2, int lx2)
+{
+    visit_neighbour_cells(s, j1, j2, 2, 2, lx2, pair_div);
+}

@@ -1,0 +1,12 @@
+/* div_cal_selfij.c -- same-cell visit of cell j1 of the curvature pass:
+ * pair_div over its pairs (spec microsph.md 2, 3; twin of
+ * legacy_f/div_cal_selfij.f). */
+#include "div_cal_selfij.h"
+
+#include "cell_visit.h"
+#include "pair_msph.h"
+
+void div_cal_selfij(struct sph_state *s, int j1)
+{
+    visit_same_cell(s, j1, 2, pair_div);
+}

@@ -1,0 +1,13 @@
+/* pair_viscosity_2d.h -- the viscosity of a pair when the Micro-SPH
+ * phases differ (twin of legacy_f/pair_viscosity_2D.f; spec microsph.md
+ * 1). */
+#ifndef PAIR_VISCOSITY_2D_H
+#define PAIR_VISCOSITY_2D_H
+
+#include "sph_state.h"
+
+/* sets s->mr->visc_pair: the mean of the two phases' values for a fluid
+ * pair, the fluid particle's value for a fluid-boundary pair */
+void pair_viscosity_2d(struct sph_state *s, int i, int j);
+
+#endif
