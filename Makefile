@@ -8,6 +8,7 @@
 #   make hybrid PORTED="a b"   legacy_f with those modules from src_c
 #   make bench           legacy_f against msph on the default dam break
 #   make test-sanitize   the C tests under AddressSanitizer + UBSan
+#   make validate        the Micro-SPH validation cases -> build/validation/summary.tsv
 #
 # Fidelity: no -ffast-math and no FMA contraction anywhere in code that must
 # reproduce the legacy bits (spec algorithm.md 16 item 8).
@@ -27,7 +28,7 @@ LD       := ld
 PKGS     := gsl hdf5
 
 .PHONY: all deps run test reference clean legacy_f list-modules hybrid \
-        hybrid-objects bench test-sanitize
+        hybrid-objects bench test-sanitize validate
 .SECONDARY: $(BUILD)/legacy_f/xz4/precision_kind.2D $(BUILD)/legacy_f/xz8/precision_kind.2D
 .SECONDEXPANSION:
 all: deps legacy_f $(BIN)/msph hybrid-objects
@@ -187,6 +188,10 @@ endif
 # ---------------------------------------------------------------- compare
 # compare/ (msph-compare) brings its own rules; it adds itself to `all`.
 -include compare/compare.mk
+
+# ---------------------------------------------------------------- validate
+# make validate: the Micro-SPH validation cases (tests/validate/validate.mk)
+-include tests/validate/validate.mk
 
 # ---------------------------------------------------------------- running
 DECK ?= inputs/dambreak.txt

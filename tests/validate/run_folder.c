@@ -1,0 +1,140 @@
+/* run_folder.c -- reading a finished Micro-SPH run folder for make
+ * validate: INDAT (spec file-formats.md 2.1), MICROSPH (docs/microsph.md)
+ * and the snapshots PART_nnnn / CPART_nnnn through compare/legacy_files. */
+#include "run_folder.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int load(const char *path, lf_file *f, mc_error *e)
+{
+    memset(f, 0, sizeof *f);
+    f->kind = lf_kind_of_name(path);
+    int st = util_read_file(path, &f->bytes, &f->nbytes, e);
+    if (st != MC_OK)
+        return st;
+    return lf_parse(f, path, e);
+}
+
+int rf_read_indat(const char *dir, struct rf_indat *in, mc_error *e)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/INDAT", dir);
+    lf_file f;
+    int st = load(path, &f, e);
+    if (st != MC_OK)
+        return st;
+    if (f.nrows < 32) {
+        mc_seterr(e, "%s: %ld lines, expected 47", path, f.nrows);
+        lf_free(&f);
+        return MC_EINPUT;
+    }
+    const double *v = f.v; /* one value per line, line n at v[n - 1] */
+    in->rho0 = v[15];
+    in->vlx = v[18];
+    in->vlz = v[20];
+    in->dx = v[21];
+    in->h = v[24];
+    in->np = (long)v[25];
+    in->nb = (long)v[26];
+    in->out = v[31];
+    lf_free(&f);
+    return MC_OK;
+}
+
+int rf_read_microsph(const char *dir, struct rf_microsph *ms, mc_error *e)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/MICROSPH", dir);
+    char *text;
+    long n;
+    int st = util_read_file(path, &text, &n, e);
+    if (st != MC_OK)
+        return st;
+    memset(ms, 0, sizeof *ms);
+    ms->coloured_phase = 1;
+    int line = 0, have_sigma = 0;
+    for (char *p = text, *next; p < text + n; p = next) {
+        char *end = strchr(p, '\n');
+        next = end ? end + 1 : text + n;
+        if (end)
+            *end = '\0';
+        line++;
+        char key[32];
+        int used;
+        if (sscanf(p, "%31s%n", key, &used) != 1)
+            continue;
+        const char *rest = p + used;
+        int ok = 1;
+        if (!strcmp(key, "sigma")) {
+            ok = sscanf(rest, "%lf", &ms->sigma) == 1;
+            have_sigma = ok;
+        } else if (!strcmp(key, "coloured_phase")) {
+            ok = sscanf(rest, "%d", &ms->coloured_phase) == 1;
+        } else if (!strcmp(key, "region")) {
+            int phase, kind;
+            double a, b, c, d;
+            ok = sscanf(rest, "%d %d %lf %lf %lf %lf", &phase, &kind, &a, &b,
+                        &c, &d) == 6;
+            if (ok && kind == 2) {
+                ms->disc = (struct rf_disc){phase, a, b, c};
+                ms->ndisc++;
+            }
+        }
+        if (!ok) {
+            mc_seterr(e, "%s line %d: cannot read the values of %s", path,
+                      line, key);
+            free(text);
+            return MC_EINPUT;
+        }
+    }
+    free(text);
+    if (!have_sigma) {
+        mc_seterr(e, "%s: no sigma line", path);
+        return MC_EINPUT;
+    }
+    return MC_OK;
+}
+
+int rf_count_frames(const char *dir)
+{
+    int k = 0;
+    for (;;) {
+        char path[1024];
+        snprintf(path, sizeof path, "%s/PART_%04d", dir, k + 1);
+        if (util_path_type(path) != 2)
+            return k;
+        k++;
+    }
+}
+
+int rf_load_frame(const char *dir, int k, long np, struct rf_frame *f,
+                  mc_error *e)
+{
+    char path[1024];
+    memset(f, 0, sizeof *f);
+    const char *name[2] = {"PART", "CPART"};
+    lf_file *t[2] = {&f->part, &f->cpart};
+    int ncols[2] = {7, 8};
+    for (int w = 0; w < 2; w++) {
+        snprintf(path, sizeof path, "%s/%s_%04d", dir, name[w], k);
+        int st = load(path, t[w], e);
+        if (st == MC_OK && (t[w]->nrows != np || t[w]->ncols != ncols[w])) {
+            mc_seterr(e, "%s: %ld rows of %d columns, expected %ld of %d", path,
+                      t[w]->nrows, t[w]->ncols, np, ncols[w]);
+            st = MC_EINPUT;
+        }
+        if (st != MC_OK) {
+            rf_free_frame(f);
+            return st;
+        }
+    }
+    return MC_OK;
+}
+
+void rf_free_frame(struct rf_frame *f)
+{
+    lf_free(&f->part);
+    lf_free(&f->cpart);
+}

@@ -1,0 +1,57 @@
+/* run_folder.h -- what make validate reads from a finished Micro-SPH run
+ * folder: INDAT values (spec file-formats.md 2.1), the MICROSPH options
+ * (docs/microsph.md "The MICROSPH file") and the snapshots PART_nnnn with
+ * their side files CPART_nnnn, parsed with msph-compare's readers
+ * (compare/legacy_files.h). */
+#ifndef MSPH_VALIDATE_RUN_FOLDER_H
+#define MSPH_VALIDATE_RUN_FOLDER_H
+
+#include "legacy_files.h"
+
+/* the INDAT values the metrics need (line numbers of file-formats.md 2.1) */
+struct rf_indat {
+    double rho0;     /* line 16 */
+    double vlx, vlz; /* lines 19, 21 */
+    double dx;       /* line 22 */
+    double h;        /* line 25 */
+    long np, nb;     /* lines 26, 27 */
+    double out;      /* line 32, the snapshot interval */
+};
+
+/* a circular region of MICROSPH (kind 2): phase, centre, radius */
+struct rf_disc {
+    int phase;
+    double xc, zc, R;
+};
+
+struct rf_microsph {
+    double sigma;
+    int coloured_phase;
+    int ndisc;
+    struct rf_disc disc; /* the last circle region (it overrides the others) */
+};
+
+/* one snapshot: PART_nnnn (columns x z u w rho p m) and CPART_nnnn
+ * (phase colour nabs nx nz curv fabs label), np rows each */
+struct rf_frame {
+    lf_file part, cpart;
+};
+
+int rf_read_indat(const char *dir, struct rf_indat *in, mc_error *e);
+int rf_read_microsph(const char *dir, struct rf_microsph *ms, mc_error *e);
+
+/* the number of snapshots PART_0001, PART_0002, ... present in dir */
+int rf_count_frames(const char *dir);
+
+/* loads snapshot k (1-based) and checks that both files have np rows */
+int rf_load_frame(const char *dir, int k, long np, struct rf_frame *f,
+                  mc_error *e);
+void rf_free_frame(struct rf_frame *f);
+
+/* row i (1-based particle index) of a table */
+static inline const double *rf_row(const lf_file *t, long i)
+{
+    return t->v + (i - 1) * t->ncols;
+}
+
+#endif
