@@ -94,6 +94,9 @@ c     time-step constants (spec microsph.md 3, 4).
          enddo
          iregion_line(k) = nl
       enddo
+c     the geometry lines that may follow (ceiling, ncylinder, cylinder,
+c     fluid_offset) describe what the generator put into IPART; they
+c     are not needed here and are not read
       close(17)
       if (IBC .eq. 1 .and. grz .eq. 0.) call error_2D('MICROSPH', 7,
      &     'gravity', 'repulsive (Monaghan) boundaries need g_z /= 0')

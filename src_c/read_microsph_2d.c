@@ -182,6 +182,9 @@ static int read_items(struct sph_state *s, const char *text, long size)
         memcpy(mr->region_val[k], rv + 2, 4 * sizeof(float)); /* after IPHASE, KIND */
         mi->iregion_line[k] = ml.line;
     }
+    /* the geometry lines that may follow (ceiling, ncylinder, cylinder,
+     * fluid_offset) describe what the generator put into IPART; they are
+     * not needed here and are not read */
     return MSPH_OK;
 }
 

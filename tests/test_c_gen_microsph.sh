@@ -56,7 +56,7 @@ check() {
 # the legacy answers, from the variables below (a small laminar box)
 defaults() {
   START=0; VISC=2; VISCV=1e-06; HSWL=1.0; COEF=10; BC=2; LATTICE=2
-  BOX="1.0,1.0"; DXDZ="0.02,0.02"; PREC=1
+  BOX="1.0,1.0"; DXDZ="0.02,0.02"; PREC=1; PER="0,0,0"
   FLUID="2  fill
 0  correct pressure
 0.0,1.0  XMin XMax
@@ -77,7 +77,9 @@ legacy() {
   echo "$LATTICE  lattice"
   echo "$BOX  box"
   echo "$DXDZ  dx dz"
-  printf '0  inclination\n0,0,0  periodicity\n0  wall\n0  obstacle\n0  wavemaker\n0  gate\n0  floating body\n'
+  echo "0  inclination"
+  echo "$PER  periodicity"
+  printf '0  wall\n0  obstacle\n0  wavemaker\n0  gate\n0  floating body\n'
   echo "$FLUID"
   printf '0.5,0.05  tmax out\n0.  trec_ini\n0.0005,1.0,-1.0  detailed output\n0.0001,1  dt var\n'
   printf '0.2  CFL\n0.92  h coefficient\n0  Riemann\n1  compiler\n'
@@ -99,14 +101,16 @@ all_eq() { awk -v w="$2" '$1 != w { bad++ } END { if (NR == 0) { print "no value
 # near A B REL: |A - B| <= REL |B|
 near() { awk -v a="$1" -v b="$2" -v r="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; m = b < 0 ? -b : b; if (d <= r * m) { print a " ~ " b; exit 0 } print a " differs from " b; exit 1 }'; }
 # microsph FOLDER 'key v1 v2 ...' ...: each MICROSPH line key has those
-# values (integers exactly, reals within 1e-7 relative), in the fixed order
+# values (integers exactly, reals within 1e-7 relative), in the fixed order;
+# with MS_FROM=key only the lines from the first line of that key on
 microsph() {
   local dir=$1; shift
-  awk -v want="$(printf '%s\n' "$@")" '
-    BEGIN { n = split(want, w, "\n") }
-    { got[NR] = $0 }
+  awk -v want="$(printf '%s\n' "$@")" -v from="${MS_FROM:-}" '
+    BEGIN { n = split(want, w, "\n"); nr = 0; on = from == "" }
+    $1 == from { on = 1 }
+    on { got[++nr] = $0 }
     END {
-      if (NR != n) { print "MICROSPH has " NR " lines, expected " n; exit 1 }
+      if (nr != n) { print "MICROSPH has " nr " lines, expected " n; exit 1 }
       for (i = 1; i <= n; i++) {
         m = split(w[i], e, " "); k = split(got[i], g, " ")
         if (k != m || g[1] != e[1]) { print "line " i ": [" got[i] "] for [" w[i] "]"; exit 1 }
@@ -118,14 +122,15 @@ microsph() {
       print n " lines as expected"
     }' "$dir/MICROSPH"
 }
-# hydro FOLDER G ZS: every fluid density is rho0 (1 + rho0 G (ZS - z) / B)^(1/7)
-# (B and rho0 from INDAT; within 2e-6 relative)
+# hydro FOLDER G ZS [SZ]: every fluid density is
+# rho0 (1 + rho0 G (ZS - (z - SZ)) / B)^(1/7), i.e. that of the point before
+# a fluid_offset SZ (default 0) (B and rho0 from INDAT; within 2e-6 relative)
 hydro() {
   local d=$1 a b
   read -r a b <<< "$(fluid "$d")"
-  awk -v a="$a" -v b="$b" -v g="$2" -v zs="$3" -v B="$(indat 12 "$d/INDAT")" -v r0="$(indat 16 "$d/INDAT")" '
+  awk -v a="$a" -v b="$b" -v g="$2" -v zs="$3" -v sz="${4:-0}" -v B="$(indat 12 "$d/INDAT")" -v r0="$(indat 16 "$d/INDAT")" '
     NR >= a && NR <= b {
-      z = substr($0, 17, 16) + 0; rho = substr($0, 65, 16) + 0
+      z = substr($0, 17, 16) - sz; rho = substr($0, 65, 16) + 0
       want = r0 * (1 + r0 * g * (zs - z) / B) ^ (1 / 7)
       e = (rho - want) / want; if (e < 0) e = -e; if (e > emax) emax = e; n++
     }
@@ -276,4 +281,200 @@ FLUID="1  list
 0.1,0  v2"
 { block 'gravity 0.5 -3' 'c0 12'; legacy; } > "$TMP/list.txt"
 compare list_start2_double "$TMP/list.txt"
+
+# ------------------ geometry keywords: ceiling, cylinder, fluid_offset
+# Box 1 x 1, dx = dz = 0.02: N = L = 50.  The container (Dalrymple, spec
+# particle-generation.md 3.1) is 2 x 2 x 51 = 204 wall particles and a
+# floor of 49 + 50 = 99; x-periodic: no walls, floor 50 + 50.  Every
+# expected count and position below is computed here from the layout
+# rules of docs/microsph.md, not read back from the generators' logs.
+# rows FOLDER A B 'awk condition on x z u w rho p m': PASS when every
+# IPART row A..B meets it (and there are B - A + 1 >= 1 rows)
+rows() {
+  awk -v a="$2" -v b="$3" "NR >= a && NR <= b { n++; x = \$1; z = \$2; u = \$3; w = \$4; rho = \$5; p = \$6; m = \$7
+      if (!($4)) { if (!bad) first = NR; bad++ } }
+    END { if (n != b - a + 1 || n < 1) { print \"rows \" a \"..\" b \": only \" n \" rows\"; exit 1 }
+          if (bad) { print bad \" of rows \" a \"..\" b \" fail (first: row \" first \")\"; exit 1 }
+          print \"rows \" a \"..\" b \" ok\" }" "$1/IPART"
+}
+# ring FOLDER FIRST XC ZC R S: the n = nint(2 pi R/dx) rows from FIRST lie on
+# the circle of radius R (within 1e-6) at the angles 2 pi (j + S)/n, j = 0..,
+# (within 1e-5 rad), with u = w = 0 (dx = RING_DX, default 0.02)
+ring() {
+  awk -v a="$2" -v xc="$3" -v zc="$4" -v r="$5" -v s="$6" -v dx="${RING_DX:-0.02}" '
+    BEGIN { pi = atan2(0, -1); n = int(2 * pi * r / dx + 0.5); b = a + n - 1 }
+    NR >= a && NR <= b {
+      j = NR - a; x = $1 - xc; z = $2 - zc; d = sqrt(x * x + z * z) - r
+      t = atan2(z, x) - 2 * pi * (j + s) / n; t -= 2 * pi * int(t / (2 * pi) + (t < 0 ? -0.5 : 0.5))
+      if (d < 0) d = -d; if (t < 0) t = -t
+      if (d > 1e-6 || t > 1e-5 || $3 != 0 || $4 != 0) bad++
+      k++ }
+    END { if (n < 1 || k != n || bad) { print k + 0 " rows, " bad + 0 " off the ring R = " r; exit 1 }
+          print n " points on R = " r }' "$1/IPART"
+}
+nring() { awk -v r="$1" 'BEGIN { printf "%d", int(2 * atan2(0, -1) * r / 0.02 + 0.5) }'; }
+# clear FOLDER XC ZC D: no fluid particle closer than D to (XC, ZC)
+clear() {
+  local a b; read -r a b <<< "$(fluid "$1")"
+  awk -v a="$a" -v b="$b" -v xc="$2" -v zc="$3" -v dmin="$4" '
+    NR >= a && NR <= b { x = $1 - xc; z = $2 - zc; d = sqrt(x * x + z * z); if (n++ == 0 || d < m) m = d }
+    END { if (n == 0 || m < dmin - 1e-9) { print n " fluid particles, closest " m " < " dmin; exit 1 }
+          print n " fluid particles, closest at " m }' "$1/IPART"
+}
+# ulist FOLDER: the rows whose u is not 0, as "first last count"
+ulist() { awk '$3 != 0 { if (!n++) f = NR; l = NR } END { print f + 0, l + 0, n + 0 }' "$1/IPART"; }
+
+# fixed ceiling, SC lattice, the fluid centred in the cells of the cavity
+defaults; LATTICE=1
+FLUID="2  fill
+0  correct pressure
+0.0,1.0  XMin XMax
+0.0,1.0  ZMin ZMax
+0  another region"
+{ block 'ceiling 0  a fixed top wall' 'fluid_offset -0.01 -0.01  dx/2, dz/2'; legacy; } > "$TMP/ceil.txt"
+compare ceiling_fixed "$TMP/ceil.txt"
+d=$TMP/f_ceiling_fixed
+check ceiling_fixed_nb test "$(indat 27 "$d/INDAT")" -eq $((204 + 99 + 49 + 50))
+check ceiling_fixed_nbf test "$(indat 28 "$d/INDAT")" -eq $((204 + 99 + 49 + 50))
+check ceiling_fixed_inner rows "$d" 304 352 'z == 1.0 && (x - (NR - 303) * 0.02) ^ 2 < 1e-16'
+check ceiling_fixed_outer rows "$d" 353 402 'z == 1.01 && (x - (NR - 353 + 0.5) * 0.02) ^ 2 < 1e-16'
+check ceiling_fixed_state rows "$d" 304 402 'u == 0 && w == 0 && rho == 1000 && p == 0 && (m - 0.2) ^ 2 < 1e-14'
+check ceiling_fixed_no_u test "$(ulist "$d")" = "0 0 0"
+read -r a b <<< "$(fluid "$d")"
+check ceiling_fixed_fluid_count test $((b - a + 1)) -eq 2500
+check ceiling_fixed_fluid_cells rows "$d" "$a" "$b" 'x > 0.0099999 && x < 0.9900001 && z > 0.0099999 && z < 0.9900001 && ((x / 0.02 - 0.5) - int(x / 0.02 - 0.5 + 0.5)) ^ 2 < 1e-10 && ((z / 0.02 - 0.5) - int(z / 0.02 - 0.5 + 0.5)) ^ 2 < 1e-10'
+check ceiling_fixed_hydrostatic_unshifted hydro "$d" 9.81 1.0 -0.01
+MS_FROM=ceiling check ceiling_fixed_microsph microsph "$d" 'ceiling 1 0' 'ncylinder 0' 'fluid_offset -0.01 -0.01'
+# the same deck with a moving lid: only u of the ceiling rows changes
+sed 's/^ceiling 0 .*/ceiling 0.25  lid velocity/' "$TMP/ceil.txt" > "$TMP/lid.txt"
+compare ceiling_moving "$TMP/lid.txt"
+check ceiling_moving_u_rows test "$(ulist "$TMP/f_ceiling_moving")" = "304 402 99"
+check ceiling_moving_u rows "$TMP/f_ceiling_moving" 304 402 'u == 0.25 && w == 0'
+check ceiling_moving_rest_same sh -c "awk 'NR >= 304 && NR <= 402 { \$0 = substr(\$0, 1, 32) \"  0.00000000E+00\" substr(\$0, 49) } { print }' '$TMP/f_ceiling_moving/IPART' | cmp - '$d/IPART'"
+MS_FROM=ceiling check ceiling_moving_microsph microsph "$TMP/f_ceiling_moving" 'ceiling 1 0.25' 'ncylinder 0' 'fluid_offset -0.01 -0.01'
+# x-periodic: floor and ceiling inner layers i = 1..N
+defaults; PER="1,0,0"
+{ block 'ceiling -1e-3'; legacy; } > "$TMP/ceilp.txt"
+compare ceiling_periodic "$TMP/ceilp.txt"
+d=$TMP/f_ceiling_periodic
+check ceiling_periodic_nb test "$(indat 27 "$d/INDAT")" -eq $((100 + 100))
+check ceiling_periodic_inner rows "$d" 101 150 'z == 1.0 && (x - (NR - 100) * 0.02) ^ 2 < 1e-16 && u == -0.001'
+check ceiling_periodic_outer rows "$d" 151 200 'z == 1.01 && (x - (NR - 151 + 0.5) * 0.02) ^ 2 < 1e-16 && u == -0.001'
+check ceiling_periodic_u_rows test "$(ulist "$d")" = "101 200 100"
+
+# one cylinder (BCC fill of the whole box): rings, and the fluid is that of
+# the deck without the cylinder less the particles within R + dx/2
+defaults
+{ block 'gravity 0 -2'; legacy; } > "$TMP/nocyl.txt"
+{ block 'gravity 0 -2' 'cylinder 0.5 0.5 0.2  centre, radius'; legacy; } > "$TMP/cyl1.txt"
+compare no_cylinder "$TMP/nocyl.txt"
+compare cylinder_one "$TMP/cyl1.txt"
+d=$TMP/f_cylinder_one; n1=$(nring 0.2); n2=$(nring 0.19)
+check cylinder_one_counts test "$n1 $n2 $(indat 27 "$d/INDAT")" = "63 60 $((303 + 63 + 60))"
+check cylinder_one_ring1 ring "$d" 304 0.5 0.5 0.2 0
+check cylinder_one_ring2 ring "$d" $((304 + n1)) 0.5 0.5 0.19 0.5
+check cylinder_one_state rows "$d" 304 426 'rho == 1000 && p == 0 && (m - 0.2) ^ 2 < 1e-14'
+check cylinder_one_clear clear "$d" 0.5 0.5 0.21
+read -r a b <<< "$(fluid "$TMP/f_no_cylinder")"
+awk -v a="$a" -v b="$b" 'NR >= a && NR <= b && ($1 - 0.5) ^ 2 + ($2 - 0.5) ^ 2 >= 0.21 ^ 2' "$TMP/f_no_cylinder/IPART" > "$TMP/kept"
+read -r a b <<< "$(fluid "$d")"
+check cylinder_one_fluid_is_the_rest sh -c "sed -n '${a},${b}p' '$d/IPART' | cmp - '$TMP/kept' && echo \"$((b - a + 1)) fluid rows\""
+check cylinder_one_same_container cmp <(head -303 "$d/IPART") <(head -303 "$TMP/f_no_cylinder/IPART")
+MS_FROM=ceiling check cylinder_one_microsph microsph "$d" 'ceiling 0 0' 'ncylinder 1' 'cylinder 0.5 0.5 0.2' 'fluid_offset 0 0'
+# two cylinders after a ceiling, in deck order
+{ block 'cylinder 0.3 0.3 0.1' 'ceiling 0' 'cylinder 0.7,0.6,0.15'; legacy; } > "$TMP/cyl2.txt"
+compare cylinder_two "$TMP/cyl2.txt"
+d=$TMP/f_cylinder_two
+a=$((303 + 99 + 1)); check cylinder_two_ring1a ring "$d" $a 0.3 0.3 0.1 0
+a=$((a + $(nring 0.1))); check cylinder_two_ring1b ring "$d" $a 0.3 0.3 0.09 0.5
+a=$((a + $(nring 0.09))); check cylinder_two_ring2a ring "$d" $a 0.7 0.6 0.15 0
+a=$((a + $(nring 0.15))); check cylinder_two_ring2b ring "$d" $a 0.7 0.6 0.14 0.5
+check cylinder_two_nb test "$(indat 27 "$d/INDAT")" -eq $((a + $(nring 0.14) - 1))
+check cylinder_two_clear1 clear "$d" 0.3 0.3 0.11
+check cylinder_two_clear2 clear "$d" 0.7 0.6 0.16
+MS_FROM=ceiling check cylinder_two_microsph microsph "$d" 'ceiling 1 0' 'ncylinder 2' 'cylinder 0.3 0.3 0.1' \
+  'cylinder 0.7 0.6 0.15' 'fluid_offset 0 0'
+
+# combined: x-periodic channel, moving lid, a cylinder, shifted SC fluid
+defaults; LATTICE=1; PER="1,0,0"
+FLUID="2  fill
+0  correct pressure
+0.0,1.0  XMin XMax
+0.0,1.0  ZMin ZMax
+0  another region"
+{ block 'gravity 0 0' 'body_force 2e-4 0' 'ceiling 0.1' 'cylinder 0.5 0.5 0.1' 'fluid_offset -0.01,-0.01'; legacy; } > "$TMP/comb.txt"
+compare combined "$TMP/comb.txt"
+d=$TMP/f_combined
+check combined_nb test "$(indat 27 "$d/INDAT")" -eq $((200 + $(nring 0.1) + $(nring 0.09)))
+check combined_u_rows test "$(ulist "$d")" = "101 200 100"
+check combined_ring ring "$d" 201 0.5 0.5 0.1 0
+check combined_clear clear "$d" 0.5 0.5 0.11
+read -r a b <<< "$(fluid "$d")"
+check combined_fluid_inside rows "$d" "$a" "$b" 'x > 0.0099999 && x < 0.9900001 && z > 0.0099999 && z < 0.9900001 && rho == 1000'
+MS_FROM=ceiling check combined_microsph microsph "$d" 'ceiling 1 0.1' 'ncylinder 1' 'cylinder 0.5 0.5 0.1' 'fluid_offset -0.01 -0.01'
+# the drop and the list go through the same exclusion and offset
+defaults; LATTICE=2
+FLUID="3  drop
+0.5,0.5  centre
+0.3  radius
+0.1,0  velocity"
+{ block 'cylinder 0.5 0.5 0.1' 'fluid_offset 0.005 0'; legacy; } > "$TMP/cdrop.txt"
+compare cylinder_drop "$TMP/cdrop.txt"
+check cylinder_drop_clear clear "$TMP/f_cylinder_drop" 0.5 0.5 0.11
+read -r a b <<< "$(fluid "$TMP/f_cylinder_drop")"
+check cylinder_drop_velocity rows "$TMP/f_cylinder_drop" "$a" "$b" 'u == 0.1 && w == 0'
+FLUID="1  list
+3  count
+0.5,0.5  inside the cylinder
+1,1
+0.2,0.2  kept
+0.1,0.2
+0.52,0.5  inside
+3,3"
+{ block 'cylinder 0.5 0.5 0.1' 'fluid_offset 0.001 0.002'; legacy; } > "$TMP/clist.txt"
+compare cylinder_list "$TMP/clist.txt"
+d=$TMP/f_cylinder_list; read -r a b <<< "$(fluid "$d")"
+check cylinder_list_one_left test "$a" -eq "$b"
+check cylinder_list_kept rows "$d" "$a" "$b" 'x == 0.201 && z == 0.202 && u == 0.1 && w == 0.2 && rho == 1000 && p == 0'
+
+# the solvers take the geometry: a lid-driven cavity and a cylinder in a
+# closed box, a few steps of SPHYSICS_2D (legacy_f) and msph solve on copies
+# of the same folder: identical output files, no particle lost, the lid
+# keeps its positions and u
+SOLVER=$BIN/SPHYSICS_2D
+[ -x "$SOLVER" ] || SOLVER=$REPO/build/bin/SPHYSICS_2D
+MSPHRUN=$BIN/msph
+solve() {
+  local name=$1 f=$TMP/sf_$1 c=$TMP/sc_$1 why="" x n=0
+  cp -r "$TMP/f_$name" "$f"; cp -r "$TMP/f_$name" "$c"
+  (cd "$f" && "$SOLVER" > sph.out 2>&1) || why="$why SPHYSICS_2D failed: $(tail -2 "$f/sph.out");"
+  (cd "$c" && "$MSPHRUN" solve --quiet > sph.out 2>&1) || why="$why msph solve failed: $(tail -2 "$c/sph.out");"
+  for x in $(ls "$f"); do
+    case $x in sph.out|gen.log|gen.err) continue ;; esac
+    n=$((n + 1)); cmp -s "$f/$x" "$c/$x" || why="$why $x differs;"
+  done
+  [ -s "$f/EPART" ] || why="$why no EPART;"
+  ! grep -q "out of limits" "$f/sph.out" "$c/sph.out" || why="$why particles lost;"
+  if [ -z "$why" ]; then pass "c_gen_microsph solve_$name ($n identical files)"; else fail "c_gen_microsph solve_$name:$why"; fi
+}
+if [ -x "$SOLVER" ]; then
+  defaults; LATTICE=1; VISCV=1e-6; HSWL=1e-3; BOX="1e-3,1e-3"; DXDZ="2.5e-5,2.5e-5"
+  FLUID="2  fill
+0  correct pressure
+0.0,1e-3  XMin XMax
+0.0,1e-3  ZMin ZMax
+0  another region"
+  legacy | sed 's/^0.5,0.05  tmax out/0.004,0.002  tmax out/; s/^0.0001,1  dt var/1e-6,1  dt var/; s/^0.92  h coefficient/1.0  h coefficient/' > "$TMP/tail.txt"
+  { block 'gravity 0 0' 'c0 0.1' 'ceiling 1e-3' 'fluid_offset -1.25e-5 -1.25e-5'; cat "$TMP/tail.txt"; } > "$TMP/cavity.txt"
+  compare cavity "$TMP/cavity.txt"
+  solve cavity
+  # rows of the lid: x, z and u of EPART (single precision) equal IPART's
+  check cavity_lid_kept sh -c "paste '$TMP/f_cavity/IPART' '$TMP/sf_cavity/EPART' | awk 'NR >= 244 && NR <= 322 { for (k = 1; k <= 3; k++) { d = \$k - \$(k + 7); m = \$k < 0 ? -\$k : \$k; if (d * d > 1e-14 * m * m) bad++ } n++ } END { if (n != 79 || bad) { print bad \" of \" n \" lid values moved\"; exit 1 } print n \" lid rows kept\" }'"
+  check cavity_lid_drives sh -c "awk 'NR > 322 && \$2 > 9e-4 { s += \$3; n++ } END { if (!(s / n > 1e-5)) { print \"mean u below the lid \" s / n; exit 1 } print \"mean u below the lid \" s / n }' '$TMP/sf_cavity/EPART'"
+  { block 'gravity 0 0' 'c0 0.1' 'cylinder 5e-4 5e-4 1e-4' 'body_force 1e-3 0'; cat "$TMP/tail.txt"; } > "$TMP/cylbox.txt"
+  compare cylinder_box "$TMP/cylbox.txt"
+  solve cylinder_box
+else
+  skip "c_gen_microsph solve: $SOLVER missing"
+fi
 exit $FAILED

@@ -6,10 +6,10 @@ c     order left inner, left outer, right inner, right outer, floor
 c     inner, floor outer.  Walls end at L*dz, the right wall is at N*dx
 c     and starts at row k0r; the floor height i*dx*tan(beta) is kept in
 c     double.  x-periodic: no side walls, floor inner layer i = 1..N;
-c     z-periodic: no floor.
+c     z-periodic: no floor.  The floor is a dalrymple_row_2D.
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
-      integer i, k, N, L, ilast
+      integer k, N, L, ilast
 
       N = ncx
       L = ncz
@@ -36,12 +36,7 @@ c     ------------------------------------------------------------------
          else
             ilast = N-1
          endif
-         do i = 1, ilast
-            call add_particle(i*dx, (i*dx)*tan_beta)
-         end do
-         do i = 0, N-1
-            call add_particle((i+0.5)*dx, (i*dx)*tan_beta - dz/2.)
-         end do
+         call dalrymple_row_2D(ilast, -0.d0, -dz/2., tan_beta)
       endif
       nbf = np
       end

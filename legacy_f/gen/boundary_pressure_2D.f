@@ -7,7 +7,8 @@ c     particle inside the recalculated box of the LAST fill region
 c     (inclusive double comparisons) gets the hydrostatic density below
 c     that region's Z2.  Then p = B*((rho/rho0)**gamma - 1) and, with
 c     dr = dx*dz rounded to single, m = 0.5*rho*dr (Dalrymple) or
-c     rho*dr (Monaghan), all single.
+c     rho*dr (Monaghan), all single.  Velocities are 0, but u = U on
+c     the Micro-SPH ceiling ms_ic1..ms_ic2, docs/microsph.md).
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
       integer i, ncorr
@@ -19,6 +20,7 @@ c     ------------------------------------------------------------------
       do i = 1, nb
          up(i) = 0.
          wp(i) = 0.
+         if (i .ge. ms_ic1 .and. i .le. ms_ic2) up(i) = ms_uceil
          rhop(i) = rho0
          x = xp(i)
          z = zp(i)

@@ -2,7 +2,8 @@
 c     ------------------------------------------------------------------
 c     BOX geometry block (spec deck-format.md 3.1): box size, spacing,
 c     floor inclination, periodicity, the object questions (all must be
-c     answered 0 in legacy_f), the container boundaries and the initial
+c     answered 0 in legacy_f), the container boundaries (with the
+c     Micro-SPH ceiling and cylinders, docs/microsph.md) and the initial
 c     fluid configuration (deck-format.md 4.7).
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
@@ -86,8 +87,9 @@ c --- B4 periodicity
      &     call gen_fail(dk_ln(1), trim(it), 'x-periodicity with '//
      &     'Monaghan boundaries (BC 1) is not supported: the legacy '//
      &     'layout for it is not specified (spec README); use BC 2')
+      if (i_msph .eq. 1) call msph_geom_box
 
-c --- container boundaries
+c --- container boundaries, then the Micro-SPH ceiling and cylinders
       gen_item = 'box size and particle spacing'
       gen_line = ln_dxdz
       if (IBC .eq. 1) then
@@ -95,6 +97,8 @@ c --- container boundaries
       else
          call boundary_Dalrymple_2D
       endif
+      call boundary_ceiling_2D
+      call boundary_cylinder_2D
 
 c --- B5 .. B9 objects: only 0 is supported
       call ask_object('add interior wall',
@@ -153,6 +157,8 @@ c --- B10 initial fluid configuration
      &        trim(fmt_int(i_initcond))//' is not one of 1, 2, 3 '//
      &        '(legacy stop)')
       endif
+      if (ms_ncyl .gt. 0) write(6,*) ' fluid particles left out '//
+     &     'inside the cylinders: ', ms_nexcl
       write(6,*) ' np = ', np, ' (fluid ', np-nb, ')'
       if (np .eq. nb) write(6,'(A)') ' WARNING: no fluid particle'//
      &     ' was created'

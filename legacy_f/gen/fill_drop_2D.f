@@ -6,13 +6,15 @@ c     k = nint((Zc-R)/dz)..nint((Zc+R)/dz): the point ((i+1/2)dx,
 c     (k+1/2)dz) if it is within R of the centre; with BCC also the
 c     point ((i+1)dx, (k+1)dz) without distance test.  All get the
 c     typed velocity and the hydrostatic state below
-c     nint((Zc+R)/dz)*dz.
+c     nint((Zc+R)/dz)*dz.  The Micro-SPH fluid_offset and cylinders
+c     apply (add_fluid).
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
       character*64 it
       double precision Xc, Zc, R, x, z, Zs
       real ud, wd
       integer i, k, ia, ie, ka, ke, nstart, lnr
+      logical kept
 
       it = 'drop centre Xc, Zc'
       write(6,'(A)') ' Centre of the drop Xc, Zc ?'
@@ -52,18 +54,22 @@ c     ------------------------------------------------------------------
             x = (i+0.5)*dx
             z = (k+0.5)*dz
             if (sqrt((x-Xc)**2 + (z-Zc)**2) .le. R) then
-               call add_particle(x, z)
-               up(np) = ud
-               wp(np) = wd
-               call hydrostatic_2D(z, Zs, rhop(np), pp(np), pm(np))
+               call add_fluid(x, z, kept)
+               if (kept) then
+                  up(np) = ud
+                  wp(np) = wd
+                  call hydrostatic_2D(z, Zs, rhop(np), pp(np), pm(np))
+               endif
             endif
             if (lattice .eq. 2) then
                x = (i+1)*dx
                z = (k+1)*dz
-               call add_particle(x, z)
-               up(np) = ud
-               wp(np) = wd
-               call hydrostatic_2D(z, Zs, rhop(np), pp(np), pm(np))
+               call add_fluid(x, z, kept)
+               if (kept) then
+                  up(np) = ud
+                  wp(np) = wd
+                  call hydrostatic_2D(z, Zs, rhop(np), pp(np), pm(np))
+               endif
             endif
          end do
       end do

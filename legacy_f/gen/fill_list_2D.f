@@ -3,12 +3,14 @@ c     ------------------------------------------------------------------
 c     Initial configuration 1: fluid particles typed one by one
 c     (particle-generation.md 5.1): count, then for each particle a
 c     line x, z and a line u, w.  Hydrostatic state with the particle's
-c     own z as free surface, i.e. rho = rho0, p = 0.
+c     own z as free surface, i.e. rho = rho0, p = 0.  The Micro-SPH
+c     fluid_offset and cylinders apply (add_fluid).
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
       character*64 it
       integer nlist, n
       double precision x, z
+      logical kept
 
       it = 'number of listed particles'
       write(6,'(A)') ' Number of fluid particles ?'
@@ -29,13 +31,15 @@ c     ------------------------------------------------------------------
          write(6,*) x, z
          gen_item = it
          gen_line = dk_ln(1)
-         call add_particle(x, z)
+         call add_fluid(x, z, kept)
          it = 'particle '//trim(fmt_int(n))//' velocity u, w'
          write(6,'(A)') ' Velocity u, w ?'
          call deck_read('RR', trim(it))
-         up(np) = dk_vr(1)
-         wp(np) = dk_vr(2)
-         write(6,*) up(np), wp(np)
-         call hydrostatic_2D(zp(np), zp(np), rhop(np), pp(np), pm(np))
+         write(6,*) dk_vr(1), dk_vr(2)
+         if (kept) then
+            up(np) = dk_vr(1)
+            wp(np) = dk_vr(2)
+            call hydrostatic_2D(z, z, rhop(np), pp(np), pm(np))
+         endif
       end do
       end

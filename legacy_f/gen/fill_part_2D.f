@@ -10,7 +10,8 @@ c         from the first column) - the typed ZMin has no effect;
 c       * the top Z2 = nint(ZMax/dz)*dz is capped at h_SWL;
 c       * SC candidates must pass the four tests a-d; BCC companions
 c         only the x/z limits (Dalrymple) or also a-d (Monaghan);
-c       * hydrostatic density from the region's own Z2.
+c       * hydrostatic density from the region's own Z2;
+c       * the Micro-SPH fluid_offset and cylinders apply (add_fluid).
 c     The recalculated limits of the last region are kept for the
 c     boundary-pressure correction.
 c     ------------------------------------------------------------------
@@ -97,9 +98,11 @@ c --- columns and rows
      &           x .gt. 0.999*XX1 .and.
      &           x .lt. 0.999*X2s + 0.5*dx
             if (ok) then
-               call add_particle(x, z)
-               call hydrostatic_2D(z, Z2, rhop(np), pp(np), pm(np))
-               nsc = nsc + 1
+               call add_fluid(x, z, ok)
+               if (ok) then
+                  call hydrostatic_2D(z, Z2, rhop(np), pp(np), pm(np))
+                  nsc = nsc + 1
+               endif
             endif
             if (lattice .eq. 2) then
                xc = X1 + (i-i1+0.5)*dx
@@ -113,10 +116,12 @@ c --- columns and rows
      &                 xc .lt. 0.999*X2s + 0.5*dx
                endif
                if (ok) then
-                  call add_particle(xc, zc)
-                  call hydrostatic_2D(zc, Z2, rhop(np), pp(np),
-     &                 pm(np))
-                  nbcc = nbcc + 1
+                  call add_fluid(xc, zc, ok)
+                  if (ok) then
+                     call hydrostatic_2D(zc, Z2, rhop(np), pp(np),
+     &                    pm(np))
+                     nbcc = nbcc + 1
+                  endif
                endif
             endif
          end do

@@ -91,5 +91,12 @@ c     Micro-SPH block: absent; the defaults of docs/microsph.md
          ms_rho(k) = 0.
       end do
       ms_nreg = 0
+      ms_ncyl = 0
+      ms_ic1 = 0
+      ms_ic2 = -1
+      ms_nexcl = 0
+      ms_uceil = 0.
+      ms_off(1) = 0.d0
+      ms_off(2) = 0.d0
       g_hyd = g
       end

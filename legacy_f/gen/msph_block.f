@@ -13,10 +13,13 @@ c     reads the legacy deck exactly as before: blank lines before the
 c     first answer and the end of the input keep their legacy meaning.
 c     Inside the block, blank lines and lines starting with '#' or '!'
 c     are ignored; keywords are case-insensitive and each is allowed
-c     once, except region (at most ms_nregmax).  After END MICRO-SPH the
-c     checks that need the number of phases are made, then rho0 and the
-c     hydrostatic gravity g_hyd are set.  The regions are checked
-c     against the box in msph_regions_box, once the box size is read.
+c     once, except region (at most ms_nregmax) and cylinder (at most
+c     ms_ncylmax).  After END MICRO-SPH the checks that need the number
+c     of phases are made, then rho0 and the hydrostatic gravity g_hyd
+c     are set.  The regions are checked against the box in
+c     msph_regions_box, once the box size is read; the geometry
+c     (ceiling, cylinder, fluid_offset) in msph_geom_box, once the
+c     spacing and the periodicity are read.
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
       integer nblank, ist, iend, ist2, iend2, kw, k, n, lw
@@ -27,7 +30,8 @@ c     ------------------------------------------------------------------
       real v
       data keys /'phases', 'coloured_phase', 'sigma', 'eps_n',
      &     'adhesion_model', 'beta', 'gamma', 'viscosity', 'rho0',
-     &     'c0', 'gravity', 'body_force', 'interface_label', 'region'/
+     &     'c0', 'gravity', 'body_force', 'interface_label', 'region',
+     &     'ceiling', 'cylinder', 'fluid_offset'/
 
 c --- the first non-blank line: is it MICRO-SPH ?
       nblank = 0
@@ -105,10 +109,11 @@ c --- the option lines, up to END MICRO-SPH
      &        'keyword '''//dk_line(ist:ist+lw-1)//''' (known: '//
      &        'phases, coloured_phase, sigma, eps_n, adhesion_model, '//
      &        'beta, gamma, viscosity, rho0, c0, gravity, '//
-     &        'body_force, interface_label, region)'//trim(hint))
+     &        'body_force, interface_label, region, ceiling, '//
+     &        'cylinder, fluid_offset)'//trim(hint))
       endif
       it = keys(kw)
-      if (kw .ne. 14 .and. ms_ln(kw) .gt. 0)
+      if (kw .ne. 14 .and. kw .ne. 16 .and. ms_ln(kw) .gt. 0)
      &     call gen_fail(dk_lineno, trim(it), 'given twice (first '//
      &     'on line '//trim(fmt_int(ms_ln(kw)))//')')
       if (ms_ln(kw) .eq. 0) ms_ln(kw) = dk_lineno
@@ -202,6 +207,23 @@ c --- the option lines, up to END MICRO-SPH
      &        trim(fmt_real(ms_label(1)))//', cmax = '//
      &        trim(fmt_real(ms_label(2)))//': the colour interval '//
      &        'must satisfy 0 <= cmin < cmax <= 2')
+      else if (kw .eq. 15) then
+         call msph_vals('R', 1, 1, trim(it), n)
+         ms_uceil = dk_vr(1)
+      else if (kw .eq. 16) then
+         if (ms_ncyl .ge. ms_ncylmax) call gen_fail(dk_lineno,
+     &        trim(it), 'more than '//trim(fmt_int(ms_ncylmax))//
+     &        ' cylinders')
+         ms_ncyl = ms_ncyl + 1
+         ms_cln(ms_ncyl) = dk_lineno
+         call msph_vals('D', 3, 3, trim(it), n)
+         do k = 1, 3
+            ms_cyl(k, ms_ncyl) = dk_vd(k)
+         end do
+      else if (kw .eq. 17) then
+         call msph_vals('D', 2, 2, trim(it), n)
+         ms_off(1) = dk_vd(1)
+         ms_off(2) = dk_vd(2)
       else
          if (ms_nreg .ge. ms_nregmax) call gen_fail(dk_lineno,
      &        trim(it), 'more than '//trim(fmt_int(ms_nregmax))//

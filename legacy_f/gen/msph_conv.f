@@ -3,9 +3,10 @@ c     ------------------------------------------------------------------
 c     Micro-SPH block: value j of a keyword, the field tok (without
 c     separators and repeat count), converted as the deck's answers
 c     are (deck_conv, gfortran's list-directed READ): type 'I' integer
-c     (no decimal point or exponent), 'R' REAL*4; non-finite reals and
-c     fields with '*' or longer than 256 characters are refused.
-c     Result in dk_vi(j) or dk_vr(j), its line in dk_ln(j).
+c     (no decimal point or exponent), 'R' REAL*4, 'D' REAL*8; non-finite
+c     reals and fields with '*' or longer than 256 characters are
+c     refused.  Result in dk_vi(j), dk_vr(j) or dk_vd(j), its line in
+c     dk_ln(j).
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
       character*1 type

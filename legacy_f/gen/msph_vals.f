@@ -6,13 +6,14 @@ c       * separators as in the legacy deck: blanks, tabs, CRs, a comma
 c         or a semicolon; two commas/semicolons with no value between
 c         them are a null value (refused);
 c       * r*c is r copies of c; a '/' ends the values;
-c       * nmin to nmax (<= max_dk) values of one type ('I' or 'R', see
-c         msph_conv); once nmin are read, a field that is not a number
-c         (msph_isnum) ends the values: it and the rest of the line are
-c         comment text; once nmax are read, the next field must not be
-c         a number (too many values);
+c       * nmin to nmax (<= max_dk) values of one type ('I', 'R' or
+c         'D', see msph_conv); once nmin are read, a field that is not
+c         a number (msph_isnum) ends the values: it and the rest of the
+c         line are comment text; once nmax are read, the next field
+c         must not be a number (too many values);
 c       * dk_pos is left at the first field after the values.
-c     Result: n values in dk_vi / dk_vr(1..n), lines dk_ln(1..n).
+c     Result: n values in dk_vi / dk_vr / dk_vd(1..n), lines
+c     dk_ln(1..n).
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
       character*1 type
@@ -99,6 +100,7 @@ c     repeat count r*c
       do k = 2, irep
          dk_vi(n+k) = dk_vi(n+1)
          dk_vr(n+k) = dk_vr(n+1)
+         if (type .eq. 'D') dk_vd(n+k) = dk_vd(n+1)
          dk_ln(n+k) = dk_ln(n+1)
       end do
       n = n + irep

@@ -6,10 +6,14 @@ c     list-directed values, in a fixed order.  viscosity and beta always
 c     hold N values: viscosity defaults to the deck's viscosity value
 c     for every phase (one value = every phase); beta defaults to 0 (one
 c     value = the coloured phase only).  A circle region is written as
-c     kind 2 with the values xc zc r 0.
+c     kind 2 with the values xc zc r 0.  Then, only when the block has
+c     a geometry keyword (so that the file of any other block is as
+c     before), the geometry: ceiling (1 and U, or 0 0), ncylinder, one
+c     line per cylinder (xc zc r, REAL*8) and fluid_offset (sx sz,
+c     REAL*8; 0 0 when not given).
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
-      integer iu, k, j
+      integer iu, k, j, ic
       real vis(ms_nphmax), bet(ms_nphmax)
 
       do k = 1, ms_nph
@@ -48,5 +52,16 @@ c     ------------------------------------------------------------------
          write(iu,*) 'region', ms_rph(k), ms_rkind(k),
      &        (ms_rval(j, k), j = 1, 4)
       end do
+      if (ms_ln(15) .gt. 0 .or. ms_ln(16) .gt. 0 .or.
+     &     ms_ln(17) .gt. 0) then
+         ic = 0
+         if (ms_ln(15) .gt. 0) ic = 1
+         write(iu,*) 'ceiling', ic, ms_uceil
+         write(iu,*) 'ncylinder', ms_ncyl
+         do k = 1, ms_ncyl
+            write(iu,*) 'cylinder', (ms_cyl(j, k), j = 1, 3)
+         end do
+         write(iu,*) 'fluid_offset', ms_off(1), ms_off(2)
+      endif
       close(iu)
       end

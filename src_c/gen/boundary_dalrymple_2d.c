@@ -3,13 +3,13 @@
  * particle-generation.md 3.1): two staggered layers per wall in the order
  * left inner, left outer, right inner, right outer, floor inner, floor
  * outer; x-periodic: no side walls and the floor inner layer to i = N;
- * z-periodic: no floor. */
+ * z-periodic: no floor.  The floor is a dalrymple_row_2d. */
 #include "gen_msg.h"
 #include "gen_particles.h"
 
 int boundary_dalrymple_2d(struct gen_state *g)
 {
-    int i, k, N, L, ilast;
+    int k, N, L, ilast;
     double dx = g->dx, dz = g->dz;
 
     N = g->ncx;
@@ -32,11 +32,7 @@ int boundary_dalrymple_2d(struct gen_state *g)
             ilast = N;
         else
             ilast = N - 1;
-        for (i = 1; i <= ilast; i++)
-            GEN_TRY(add_particle(g, i * dx, (i * dx) * g->tan_beta));
-        for (i = 0; i <= N - 1; i++)
-            GEN_TRY(add_particle(g, (i + 0.5f) * dx,
-                                 (i * dx) * g->tan_beta - dz / 2.f));
+        GEN_TRY(dalrymple_row_2d(g, ilast, -0.0, -dz / 2.f, g->tan_beta));
     }
     g->nbf = g->np;
     return MSPH_OK;

@@ -5,7 +5,9 @@
  * recalculated box of the LAST fill region (inclusive double
  * comparisons) gets the hydrostatic density below that region's Z2.  Then
  * p = B*((rho/rho0)**gamma - 1) and, with dr = dx*dz rounded to single,
- * m = 0.5*rho*dr (Dalrymple) or rho*dr (Monaghan), all single. */
+ * m = 0.5*rho*dr (Dalrymple) or rho*dr (Monaghan), all single.  Velocities
+ * are 0, but u = U on the Micro-SPH ceiling (ms_ic1..ms_ic2,
+ * docs/microsph.md). */
 #include <math.h>
 
 #include "gen_msg.h"
@@ -22,6 +24,8 @@ void boundary_pressure_2d(struct gen_state *g)
     for (i = 1; i <= g->nb; i++) {
         g->up[i] = 0.f;
         g->wp[i] = 0.f;
+        if (i >= g->ms_ic1 && i <= g->ms_ic2)
+            g->up[i] = g->ms_uceil;
         g->rhop[i] = g->rho0;
         x = g->xp[i];
         z = g->zp[i];

@@ -1,8 +1,9 @@
 /* box_2d.c -- the BOX geometry block (legacy_f/gen/box_2D.f; spec
  * deck-format.md 3.1 for the questions B1-B10, 4.7 for the initial fluid,
  * particle-generation.md 1 for beta and tan(beta), 3 for k0r): box size,
- * spacing, floor inclination, periodicity, the container boundaries, the
- * object questions (only "no" is supported) and the initial fluid. */
+ * spacing, floor inclination, periodicity, the container boundaries (with
+ * the Micro-SPH ceiling and cylinders, docs/microsph.md), the object
+ * questions (only "no" is supported) and the initial fluid. */
 #include <math.h>
 
 #include "fortran_intrinsics.h"
@@ -102,14 +103,18 @@ int box_2d(struct gen_state *g)
                         "x-periodicity with Monaghan boundaries (BC 1) is "
                         "not supported: the legacy layout for it is not "
                         "specified (spec README); use BC 2");
+    if (g->i_msph == 1)
+        GEN_TRY(msph_geom_box(g));
 
-    /* container boundaries */
+    /* container boundaries, then the Micro-SPH ceiling and cylinders */
     snprintf(g->gen_item, sizeof g->gen_item, "box size and particle spacing");
     g->gen_line = g->ln_dxdz;
     if (g->IBC == 1)
         GEN_TRY(boundary_monaghan_2d(g));
     else
         GEN_TRY(boundary_dalrymple_2d(g));
+    GEN_TRY(boundary_ceiling_2d(g));
+    GEN_TRY(boundary_cylinder_2d(g));
 
     /* B5 .. B9 objects: only 0 is supported */
     GEN_TRY(ask_object(g, "add interior wall",
@@ -165,6 +170,9 @@ int box_2d(struct gen_state *g)
                         "answer %s is not one of 1, 2, 3 (legacy stop)",
                         fmt_int(g->i_initcond).s);
     }
+    if (g->ms_ncyl > 0)
+        gen_log_list(g, "ci", " fluid particles left out inside the cylinders: ",
+                     g->ms_nexcl);
     gen_log_list(g, "cicic", " np = ", g->np, " (fluid ", g->np - g->nb, ")");
     if (g->np == g->nb)
         gen_log_a(g, " WARNING: no fluid particle was created");

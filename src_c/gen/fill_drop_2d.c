@@ -4,7 +4,8 @@
  * k = nint((Zc-R)/dz)..nint((Zc+R)/dz): the point ((i+1/2)dx, (k+1/2)dz)
  * if it is within R of the centre; with BCC also the point ((i+1)dx,
  * (k+1)dz) without distance test.  All get the typed velocity and the
- * hydrostatic state below nint((Zc+R)/dz)*dz. */
+ * hydrostatic state below nint((Zc+R)/dz)*dz.  The Micro-SPH fluid_offset
+ * and cylinders apply (add_fluid). */
 #include <math.h>
 
 #include "fortran_intrinsics.h"
@@ -18,7 +19,7 @@ int fill_drop_2d(struct gen_state *g)
     const char *it;
     double Xc, Zc, R, x, z, Zs;
     float ud, wd;
-    int i, k, ia, ie, ka, ke, nstart, lnr;
+    int i, k, ia, ie, ka, ke, nstart, lnr, kept;
     double dx = g->dx, dz = g->dz;
 
     it = "drop centre Xc, Zc";
@@ -60,20 +61,24 @@ int fill_drop_2d(struct gen_state *g)
             x = (i + 0.5f) * dx;
             z = (k + 0.5f) * dz;
             if (sqrt((x - Xc) * (x - Xc) + (z - Zc) * (z - Zc)) <= R) {
-                GEN_TRY(add_particle(g, x, z));
-                g->up[g->np] = ud;
-                g->wp[g->np] = wd;
-                hydrostatic_2d(g, z, Zs, &g->rhop[g->np], &g->pp[g->np],
-                               &g->pm[g->np]);
+                GEN_TRY(add_fluid(g, x, z, &kept));
+                if (kept) {
+                    g->up[g->np] = ud;
+                    g->wp[g->np] = wd;
+                    hydrostatic_2d(g, z, Zs, &g->rhop[g->np], &g->pp[g->np],
+                                   &g->pm[g->np]);
+                }
             }
             if (g->lattice == 2) {
                 x = (i + 1) * dx;
                 z = (k + 1) * dz;
-                GEN_TRY(add_particle(g, x, z));
-                g->up[g->np] = ud;
-                g->wp[g->np] = wd;
-                hydrostatic_2d(g, z, Zs, &g->rhop[g->np], &g->pp[g->np],
-                               &g->pm[g->np]);
+                GEN_TRY(add_fluid(g, x, z, &kept));
+                if (kept) {
+                    g->up[g->np] = ud;
+                    g->wp[g->np] = wd;
+                    hydrostatic_2d(g, z, Zs, &g->rhop[g->np], &g->pp[g->np],
+                                   &g->pm[g->np]);
+                }
             }
         }
     }

@@ -10,7 +10,8 @@
  *   - the top Z2 = nint(ZMax/dz)*dz is capped at h_SWL;
  *   - SC candidates pass the four tests a-d; BCC companions only the x/z
  *     limits (Dalrymple) or also a-d (Monaghan);
- *   - hydrostatic density from the region's own Z2.
+ *   - hydrostatic density from the region's own Z2;
+ *   - the Micro-SPH fluid_offset and cylinders apply (add_fluid).
  * The recalculated limits of the last region are kept (fX1 .. fZ2) for
  * the boundary-pressure correction. */
 #include <math.h>
@@ -112,10 +113,12 @@ int fill_part_2d(struct gen_state *g)
             ok = z > 1.001f * bx + 0.25f * dz && z < 1.001f * Z2 &&
                  x > 0.999f * XX1 && x < 0.999f * X2s + 0.5f * dx;
             if (ok) {
-                GEN_TRY(add_particle(g, x, z));
-                hydrostatic_2d(g, z, Z2, &g->rhop[g->np], &g->pp[g->np],
-                               &g->pm[g->np]);
-                nsc = nsc + 1;
+                GEN_TRY(add_fluid(g, x, z, &ok));
+                if (ok) {
+                    hydrostatic_2d(g, z, Z2, &g->rhop[g->np], &g->pp[g->np],
+                                   &g->pm[g->np]);
+                    nsc = nsc + 1;
+                }
             }
             if (g->lattice == 2) {
                 xc = X1 + ((i - i1) + 0.5f) * dx;
@@ -127,10 +130,12 @@ int fill_part_2d(struct gen_state *g)
                          xc > 0.999f * XX1 && xc < 0.999f * X2s + 0.5f * dx;
                 }
                 if (ok) {
-                    GEN_TRY(add_particle(g, xc, zc));
-                    hydrostatic_2d(g, zc, Z2, &g->rhop[g->np], &g->pp[g->np],
-                                   &g->pm[g->np]);
-                    nbcc = nbcc + 1;
+                    GEN_TRY(add_fluid(g, xc, zc, &ok));
+                    if (ok) {
+                        hydrostatic_2d(g, zc, Z2, &g->rhop[g->np],
+                                       &g->pp[g->np], &g->pm[g->np]);
+                        nbcc = nbcc + 1;
+                    }
                 }
             }
             if (k == khi)

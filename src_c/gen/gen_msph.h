@@ -28,17 +28,21 @@ int msph_eq(const char *s, int n, const char *word);
  * gfortran's list-directed READ accepts, or r*... with 1 to 9 digits r */
 int msph_isnum(const char *tok, int n);
 
-/* msph_conv.c: value j (1-based) of a keyword, tok[0..n-1], type 'I' or
- * 'R', into g->rd.vi / vr [j-1], its line in g->rd.ln[j-1] */
+/* msph_conv.c: value j (1-based) of a keyword, tok[0..n-1], type 'I', 'R'
+ * or 'D', into g->rd.vi / vr / vd [j-1], its line in g->rd.ln[j-1] */
 int msph_conv(struct gen_state *g, char type, const char *tok, int n, int j,
               const char *item);
 
 /* msph_vals.c: nmin to nmax values of one keyword from the current line
- * (*n of them in g->rd.vi / vr [0..*n-1]) */
+ * (*n of them in g->rd.vi / vr / vd [0..*n-1]) */
 int msph_vals(struct gen_state *g, char type, int nmin, int nmax,
               const char *item, int *n);
 
 /* msph_regions_box.c: every region inside the box [0, LX] x [0, LZ] */
 int msph_regions_box(struct gen_state *g);
+
+/* msph_geom_box.c: the checks of ceiling, cylinder and fluid_offset that
+ * need the spacing, the boundary type and the periodicity */
+int msph_geom_box(struct gen_state *g);
 
 #endif

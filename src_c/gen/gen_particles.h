@@ -12,6 +12,22 @@ int boundary_dalrymple_2d(struct gen_state *g);
 /* boundary_monaghan_2d.c: one layer with neighbour links (IBC = 1) */
 int boundary_monaghan_2d(struct gen_state *g);
 
+/* dalrymple_row_2d.c: one horizontal two-layer wall: inner layer
+ * (i dx, zb + (i dx) t), i = 1..ilast, outer layer ((i+1/2) dx,
+ * zb + (i dx) t + dzo), i = 0..N-1 (the floor, the ceiling) */
+int dalrymple_row_2d(struct gen_state *g, int ilast, double zb, double dzo,
+                     float t);
+
+/* boundary_ceiling_2d.c: the Micro-SPH ceiling at L dz (if given) */
+int boundary_ceiling_2d(struct gen_state *g);
+
+/* boundary_cylinder_2d.c: the Micro-SPH cylinders, two rings each */
+int boundary_cylinder_2d(struct gen_state *g);
+
+/* cylinder_ring_2d.c: one ring of radius r of cylinder k (0-based), the
+ * angles 2 pi (j + s)/n */
+int cylinder_ring_2d(struct gen_state *g, int k, double r, double s);
+
 /* boundary_pressure_2d.c: rho, p, m of the boundary particles 1..nb */
 void boundary_pressure_2d(struct gen_state *g);
 

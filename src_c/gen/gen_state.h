@@ -27,10 +27,12 @@
 #include "list_directed.h"
 #include "msph_error.h"
 
-/* limits of the Micro-SPH block (common_gen.2D): keywords, phases, regions */
-#define MS_NKEY 14
+/* limits of the Micro-SPH block (common_gen.2D): keywords, phases, regions,
+ * cylinders */
+#define MS_NKEY 17
 #define MS_NPHMAX 8
 #define MS_NREGMAX 32
+#define MS_NCYLMAX 8
 
 struct gen_state {
     /* /part_d/, /part_r/: particles in IPART order (boundary 1..nb, then
@@ -80,13 +82,22 @@ struct gen_state {
      * 14 region (the first one); ms_nvis, ms_nbeta, ms_nrho = number of
      * values given; region k (0-based): phase, kind (1 rect, 2 circle),
      * values (xmin xmax zmin zmax, or xc zc r 0), line.  g_hyd is the
-     * gravity of the hydrostatic initialisation (9.81 or -gz). */
+     * gravity of the hydrostatic initialisation (9.81 or -gz).
+     * Geometry keywords 15 ceiling, 16 cylinder (the first one),
+     * 17 fluid_offset: lid velocity ms_uceil and the ceiling particles
+     * ms_ic1..ms_ic2 (0..-1: none); cylinder k (0-based): centre and
+     * radius ms_cyl[k] (double), line ms_cln[k]; the fluid offset ms_off
+     * (double, used when ms_ln[16] > 0); ms_nexcl counts the fluid
+     * candidates left out inside cylinders (/msph_d/ for the doubles). */
     int i_msph, ms_ln_open, ms_nph, ms_icol, ms_iadh, ms_nvis;
     int ms_nbeta, ms_nrho, ms_nreg, ms_ln[MS_NKEY];
     int ms_rph[MS_NREGMAX], ms_rkind[MS_NREGMAX], ms_rln[MS_NREGMAX];
+    int ms_ncyl, ms_cln[MS_NCYLMAX], ms_ic1, ms_ic2, ms_nexcl;
     float ms_sigma, ms_epsn, ms_gamma, ms_c0, ms_grav[2], ms_body[2];
     float ms_label[2], ms_vis[MS_NPHMAX], ms_beta[MS_NPHMAX];
     float ms_rho[MS_NPHMAX], ms_rval[MS_NREGMAX][4], g_hyd;
+    float ms_uceil;
+    double ms_cyl[MS_NCYLMAX][3], ms_off[2];
 
     /* /deck_c/ (gen_item) and the deck reader */
     char gen_item[64];
@@ -118,5 +129,10 @@ void gen_free(struct gen_state *g);
 /* add_particle.c: appends particle np+1 at (x, z) with zero velocity,
  * rho0, p = m = 0 and self links; MSPH_ENOMEM when memory runs out */
 int add_particle(struct gen_state *g, double x, double z);
+
+/* add_fluid.c: a fluid particle of the initial fill at (x, z), displaced
+ * by the Micro-SPH fluid_offset and left out (*kept = 0) when it falls
+ * inside a cylinder; otherwise add_particle */
+int add_fluid(struct gen_state *g, double x, double z, int *kept);
 
 #endif

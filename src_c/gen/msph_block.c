@@ -13,17 +13,20 @@
  * reported by ld_read as they are by the Fortran).  Inside the block,
  * blank lines and lines starting with '#' or '!' are ignored; keywords are
  * case-insensitive and each is allowed once, except region (at most
- * MS_NREGMAX).  After END MICRO-SPH the checks that need the number of
- * phases are made, then rho0 and the hydrostatic gravity g_hyd are set.
- * The regions are checked against the box by msph_regions_box, once the
- * box size is read. */
+ * MS_NREGMAX) and cylinder (at most MS_NCYLMAX).  After END MICRO-SPH the
+ * checks that need the number of phases are made, then rho0 and the
+ * hydrostatic gravity g_hyd are set.  The regions are checked against the
+ * box by msph_regions_box, once the box size is read; the geometry
+ * (ceiling, cylinder, fluid_offset) by msph_geom_box, once the spacing and
+ * the periodicity are read. */
 #include "gen_msg.h"
 #include "gen_msph.h"
 
 static const char *const keys[MS_NKEY] = {
     "phases",  "coloured_phase", "sigma",           "eps_n", "adhesion_model",
     "beta",    "gamma",          "viscosity",       "rho0",  "c0",
-    "gravity", "body_force",     "interface_label", "region"};
+    "gravity", "body_force",     "interface_label", "region", "ceiling",
+    "cylinder", "fluid_offset"};
 
 /* one option line, keyword kw (1-based), the position after the keyword */
 static int option(struct gen_state *g, int kw)
@@ -147,6 +150,26 @@ static int option(struct gen_state *g, int kw)
                             "satisfy 0 <= cmin < cmax <= 2",
                             fmt_real(g->ms_label[0]).s,
                             fmt_real(g->ms_label[1]).s);
+        break;
+    case 15:
+        GEN_TRY(msph_vals(g, 'R', 1, 1, it, &n));
+        g->ms_uceil = vr[0];
+        break;
+    case 16: {
+        if (g->ms_ncyl >= MS_NCYLMAX)
+            return gen_fail(g, MSPH_EINPUT, ln, it, "more than %s cylinders",
+                            fmt_int(MS_NCYLMAX).s);
+        int c = g->ms_ncyl++;
+        g->ms_cln[c] = ln;
+        GEN_TRY(msph_vals(g, 'D', 3, 3, it, &n));
+        for (int k = 0; k < 3; k++)
+            g->ms_cyl[c][k] = rd->vd[k];
+        break;
+    }
+    case 17:
+        GEN_TRY(msph_vals(g, 'D', 2, 2, it, &n));
+        g->ms_off[0] = rd->vd[0];
+        g->ms_off[1] = rd->vd[1];
         break;
     default: {
         if (g->ms_nreg >= MS_NREGMAX)
@@ -316,13 +339,14 @@ int msph_block(struct gen_state *g)
                             "unknown keyword '%.*s' (known: phases, "
                             "coloured_phase, sigma, eps_n, adhesion_model, "
                             "beta, gamma, viscosity, rho0, c0, gravity, "
-                            "body_force, interface_label, region)%s",
+                            "body_force, interface_label, region, ceiling, "
+                            "cylinder, fluid_offset)%s",
                             n > 40 ? 40 : n, rd->line + ist,
                             msph_isnum(rd->line + ist, n)
                                 ? "; a number: is END MICRO-SPH missing "
                                   "before the legacy answers?"
                                 : "");
-        if (kw != 14 && g->ms_ln[kw - 1] > 0)
+        if (kw != 14 && kw != 16 && g->ms_ln[kw - 1] > 0)
             return gen_fail(g, MSPH_EINPUT, rd->lineno, keys[kw - 1],
                             "given twice (first on line %s)",
                             fmt_int(g->ms_ln[kw - 1]).s);

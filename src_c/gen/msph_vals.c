@@ -5,8 +5,8 @@
  *     semicolon; two commas/semicolons with no value between them are a
  *     null value (refused);
  *   - r*c is r copies of c; a '/' ends the values;
- *   - nmin to nmax (<= LD_MAX_VALUES) values of one type ('I' or 'R',
- *     msph_conv); once nmin are read, a field that is not a number
+ *   - nmin to nmax (<= LD_MAX_VALUES) values of one type ('I', 'R' or
+ *     'D', msph_conv); once nmin are read, a field that is not a number
  *     (msph_isnum) ends the values: it and the rest of the line are
  *     comment text; once nmax are read the next field must not be a
  *     number (too many values);
@@ -110,6 +110,8 @@ int msph_vals(struct gen_state *g, char type, int nmin, int nmax,
         for (int k = 1; k < irep; k++) {
             rd->vi[*n + k] = rd->vi[*n];
             rd->vr[*n + k] = rd->vr[*n];
+            if (type == 'D')
+                rd->vd[*n + k] = rd->vd[*n];
             rd->ln[*n + k] = rd->ln[*n];
         }
         *n += irep;

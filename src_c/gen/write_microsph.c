@@ -6,7 +6,11 @@
  * viscosity and beta always hold N values: viscosity defaults to the
  * deck's viscosity value for every phase (one value = every phase), beta
  * to 0 (one value = the coloured phase only).  A circle region is written
- * as kind 2 with the values xc zc r 0. */
+ * as kind 2 with the values xc zc r 0.  Then, only when the block has a
+ * geometry keyword (so that the file of any other block is as before), the
+ * geometry: ceiling (1 and U, or 0 0), ncylinder, one line per cylinder
+ * (xc zc r, REAL*8) and fluid_offset (sx sz, REAL*8; 0 0 when not
+ * given). */
 #include <stdio.h>
 
 #include "fortran_format.h"
@@ -31,6 +35,13 @@ static void put_real(FILE *f, float v)
 {
     char s[18];
     fort_list_real4(v, s);
+    fputs(s, f);
+}
+
+static void put_double(FILE *f, double v)
+{
+    char s[27];
+    fort_list_real8(v, s);
     fputs(s, f);
 }
 
@@ -103,6 +114,25 @@ int write_microsph(struct gen_state *g)
         put_int(f, g->ms_rkind[k]);
         for (int j = 0; j < 4; j++)
             put_real(f, g->ms_rval[k][j]);
+        fputc('\n', f);
+    }
+    if (g->ms_ln[14] > 0 || g->ms_ln[15] > 0 || g->ms_ln[16] > 0) {
+        put_key(f, "ceiling");
+        put_int(f, g->ms_ln[14] > 0 ? 1 : 0);
+        put_real(f, g->ms_uceil);
+        fputc('\n', f);
+        put_key(f, "ncylinder");
+        put_int(f, g->ms_ncyl);
+        fputc('\n', f);
+        for (k = 0; k < g->ms_ncyl; k++) {
+            put_key(f, "cylinder");
+            for (int j = 0; j < 3; j++)
+                put_double(f, g->ms_cyl[k][j]);
+            fputc('\n', f);
+        }
+        put_key(f, "fluid_offset");
+        put_double(f, g->ms_off[0]);
+        put_double(f, g->ms_off[1]);
         fputc('\n', f);
     }
     return close_out(g, "MICROSPH", f);

@@ -111,3 +111,32 @@ printf 'MICRO-SPH\nphases 2\n\n# only the block\n' > "$TMP/deck.txt"; check msph
 # an error in the legacy answers names the deck line (block lines counted)
 msph_block 'phases 2' 'sigma 1' | awk 'NR==6 { sub(/^[^ \t]*/, "five") } { print }' \
     > "$TMP/deck.txt";                                         check msph_legacy_line 6 "kernel"
+
+# ---- the geometry keywords of the Micro-SPH block: ceiling, cylinder,
+# fluid_offset (box 4.0 x 4.0, dx = dz = 0.03: N = L = 133, N dx = L dz = 3.99;
+# with a block of K lines the legacy answers move down by K + 2 lines)
+msph_block 'ceiling' > "$TMP/deck.txt";                        check msph_ceiling_no_value 2 "ceiling"
+msph_block 'ceiling 1e-3 2' > "$TMP/deck.txt";                 check msph_ceiling_two 2 "ceiling"
+msph_block 'ceiling fast' > "$TMP/deck.txt";                   check msph_ceiling_text 2 "ceiling"
+msph_block 'ceiling 0' 'ceiling 1' > "$TMP/deck.txt";          check msph_ceiling_twice 3 "ceiling"
+# BC 1 (Monaghan) on line 13 + 3, its wall viscosity on line 14 + 3
+msph_block 'ceiling 0' | awk 'NR==16 { sub(/^[^ \t]*/, "1") } NR==17 { $0 = "0.0     wall viscosity" } { print }' \
+    > "$TMP/deck.txt";                                         check msph_ceiling_monaghan 2 "ceiling"
+msph_block 'ceiling 0' | awk 'NR==23 { sub(/^[^ \t]*/, "0,0,1") } { print }' \
+    > "$TMP/deck.txt";                                         check msph_ceiling_z_periodic 2 "ceiling"
+msph_block 'cylinder 1 1' > "$TMP/deck.txt";                   check msph_cylinder_two_values 2 "cylinder"
+msph_block 'cylinder 1 1 0.5 0.5' > "$TMP/deck.txt";           check msph_cylinder_four_values 2 "cylinder"
+msph_block 'cylinder 1 a 0.5' > "$TMP/deck.txt";               check msph_cylinder_text 2 "cylinder"
+msph_block 'cylinder 0.1 2 0.5' > "$TMP/deck.txt";             check msph_cylinder_outside_left 2 "cylinder"
+msph_block 'cylinder 2 2 0.5' 'cylinder 2 3.8 0.3' > "$TMP/deck.txt"; check msph_cylinder_outside_top 3 "cylinder"
+msph_block 'cylinder 3.6 2 0.4' > "$TMP/deck.txt";             check msph_cylinder_outside_right 2 "cylinder"
+msph_block 'cylinder 2 2 0.02' > "$TMP/deck.txt";              check msph_cylinder_r_below_dx 2 "cylinder"
+msph_block 'cylinder 2 2 -0.5' > "$TMP/deck.txt";              check msph_cylinder_r_negative 2 "cylinder"
+{ echo MICRO-SPH; for k in 1 2 3 4 5 6 7 8 9; do echo "cylinder 0.$k 2 0.05"; done; echo 'END MICRO-SPH'; cat "$TMP/good.txt"; } \
+    > "$TMP/deck.txt";                                         check msph_cylinder_9 10 "cylinder"
+msph_block 'cylinder 2 2 0.5' | awk 'NR==16 { sub(/^[^ \t]*/, "1") } NR==17 { $0 = "0.0     wall viscosity" } { print }' \
+    > "$TMP/deck.txt";                                         check msph_cylinder_monaghan 2 "cylinder"
+msph_block 'fluid_offset 0.01' > "$TMP/deck.txt";              check msph_offset_one_value 2 "fluid_offset"
+msph_block 'fluid_offset 0.04 0' > "$TMP/deck.txt";            check msph_offset_x_too_large 2 "fluid_offset"
+msph_block 'sigma 1' 'fluid_offset 0 -0.031' > "$TMP/deck.txt"; check msph_offset_z_too_large 3 "fluid_offset"
+msph_block 'fluid_offset 0 0' 'fluid_offset 0 0' > "$TMP/deck.txt"; check msph_offset_twice 3 "fluid_offset"
