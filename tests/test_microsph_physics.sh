@@ -22,25 +22,12 @@ for p in "$V" "$BIN/msph" "$BIN/SPHYSICS_2D"; do
 done
 w=$(tmpdir); trap 'rm -rf "$w"' EXIT
 
-# rows NAME COMMAND...: one PASS/FAIL per msph-validate row
-rows() {
-  local name=$1; shift
-  "$V" "$@" > "$w/$name.tsv" 2> "$w/$name.err"; local rc=$?
-  if [ $rc -eq 2 ] || [ ! -s "$w/$name.tsv" ]; then
-    fail "$name: msph-validate could not measure: $(head -1 "$w/$name.err")"; return
-  fi
-  while IFS=$'\t' read -r c m v r t s; do
-    if [ "$s" = PASS ]; then pass "$c $m = $v (reference $r, tolerance $t)"
-    else fail "$c $m = $v (reference $r, tolerance $t)"; fi
-  done < "$w/$name.tsv"
-}
-
 mkdir -p "$w/k"
-rows kernels kernels "$w/k"
+vrows "$w" kernels kernels "$w/k"
 
 disc=$REPO/inputs/microsph/static_disc.txt
 if "$BIN/msph" run "$disc" -o "$w/disc" > "$w/disc.log" 2>&1; then
-  rows static_disc disc "$w/disc" "$w/disc"
+  vrows "$w" static_disc disc "$w/disc" "$w/disc"
 else
   fail "static disc: msph run failed: $(tail -1 "$w/disc.log")"
 fi
@@ -49,7 +36,7 @@ fi
 # curvature -1/R; msph-validate takes the sign from MICROSPH
 sed 's/^coloured_phase 1/coloured_phase 2/' "$disc" > "$w/outer.txt"
 if "$BIN/msph" run "$w/outer.txt" -o "$w/outer" > "$w/outer.log" 2>&1; then
-  rows static_disc_outer disc "$w/outer" "$w/outer"
+  vrows "$w" static_disc_outer disc "$w/outer" "$w/outer"
   # the curvature of the disc's interface particles really is negative
   kneg=$(awk '$1 != "#" && $3 == 1 {n++; if ($6 < 0) k++} END {printf "%d %d", k, n}' "$w/outer/static_disc.dat")
   set -- $kneg

@@ -36,3 +36,18 @@ expect() {
 has() {
   if grep -qF -- "$2" <<< "$OUT"; then pass "$1"; else fail "$1: no '$2' in: $(echo "$OUT" | tail -3 | tr '\n' ' ')"; fi
 }
+# vrows DIR NAME ARGS...: msph-validate ARGS (its rows kept in
+# DIR/NAME.tsv, its messages in DIR/NAME.err); one PASS/FAIL per row, a
+# FAIL when it cannot measure
+vrows() {
+  local d=$1 name=$2; shift 2
+  "$BIN/msph-validate" "$@" > "$d/$name.tsv" 2> "$d/$name.err"; local rc=$?
+  if [ $rc -eq 2 ] || [ ! -s "$d/$name.tsv" ]; then
+    fail "$name: msph-validate could not measure: $(head -1 "$d/$name.err")"; return
+  fi
+  local c m v r t s
+  while IFS=$'\t' read -r c m v r t s; do
+    if [ "$s" = PASS ]; then pass "$c $m = $v (reference $r, tolerance $t)"
+    else fail "$c $m = $v (reference $r, tolerance $t)"; fi
+  done < "$d/$name.tsv"
+}

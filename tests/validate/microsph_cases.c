@@ -1,20 +1,15 @@
-/* msph_validate.c -- the measurements of make validate (issue 5,
- * docs/validation.md): each subcommand reads what a run (or the C adhesion
- * kernel) produced, prints one summary row per metric,
- *     case  metric  value  reference  tolerance  status
- * tab-separated, status PASS when |value - reference| <= tolerance, and
- * writes the data of the case's plot into OUTDIR.
+/* microsph_cases.c -- the Micro-SPH rows of make validate (issue 5,
+ * docs/validation.md):
  *
- *   msph-validate kernels OUTDIR        adhesion kernels (spec microsph.md 3)
- *   msph-validate disc RUN OUTDIR       static disc: normals and curvature of
- *                                       the first snapshot (microsph.md 2)
- *   msph-validate laplace RUN OUTDIR    Laplace pressure jump of the disc
- *                                       relaxed to rest (last third of the
- *                                       snapshots)
+ *   kernels OUTDIR        adhesion kernels against their closed forms
+ *                         (spec microsph.md 3)
+ *   disc RUN OUTDIR       static disc: normals and curvature of the first
+ *                         snapshot (microsph.md 2)
+ *   laplace RUN OUTDIR    Laplace pressure jump of the disc relaxed to rest
+ *                         (last third of the snapshots)
  *
- * The tolerances are physics tolerances fixed in this file and argued in
- * docs/validation.md, not fitted to results.  Exit status: 0 all rows
- * PASS, 1 a row FAILs, 2 an input cannot be used. */
+ * The tolerances are physics tolerances fixed here and argued in
+ * docs/validation.md, not fitted to results. */
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_math.h>
@@ -26,30 +21,7 @@
 
 #include "adhesion_kernel.h"
 #include "run_folder.h"
-
-/* ---------------------------------------------------------------- rows */
-
-static int nfail;
-
-static void row(const char *cas, const char *metric, double value,
-                double reference, double tolerance)
-{
-    int pass = fabs(value - reference) <= tolerance; /* NaN fails */
-    if (!pass)
-        nfail++;
-    printf("%s\t%s\t%.6g\t%.6g\t%.6g\t%s\n", cas, metric, value, reference,
-           tolerance, pass ? "PASS" : "FAIL");
-}
-
-static FILE *open_data(const char *outdir, const char *name, mc_error *e)
-{
-    char path[1024];
-    snprintf(path, sizeof path, "%s/%s", outdir, name);
-    FILE *f = fopen(path, "w");
-    if (!f)
-        mc_seterr(e, "%s: cannot write", path);
-    return f;
-}
+#include "validate.h"
 
 /* ------------------------------------------------------------- kernels */
 
@@ -127,10 +99,10 @@ static const struct {
     {2, 0.75, 0.067143}, {2, 1.0, 0.0},
 };
 
-static int cmd_kernels(const char *outdir)
+static int kernels(const char *outdir)
 {
     mc_error e;
-    FILE *dat = open_data(outdir, "adhesion_kernel.dat", &e);
+    FILE *dat = vopen_data(outdir, "adhesion_kernel.dat", &e);
     if (!dat) {
         fprintf(stderr, "msph-validate: %s\n", e.msg);
         return 2;
@@ -168,7 +140,7 @@ static int cmd_kernels(const char *outdir)
     struct kstate k1[2];
     kstate_init(&k1[0], 1, 0.5f);
     kstate_init(&k1[1], 2, 0.5f);
-    FILE *chk = open_data(outdir, "adhesion_kernel_check.dat", &e);
+    FILE *chk = vopen_data(outdir, "adhesion_kernel_check.dat", &e);
     if (!chk) {
         fclose(dat);
         fprintf(stderr, "msph-validate: %s\n", e.msg);
@@ -183,10 +155,10 @@ static int cmd_kernels(const char *outdir)
     fclose(chk);
     fclose(dat);
     /* the check values carry 6 decimals (rounding 5e-7): 1e-6 */
-    row("adhesion_kernel", "max_abs_err", max_abs, 0.0, 1e-6);
+    vrow("adhesion_kernel", "max_abs_err", max_abs, 0.0, 1e-6);
     /* the same comparison at three supports H, relative to the kernel's
      * largest magnitude: single precision allows a few 1e-7 */
-    row("adhesion_kernel", "max_err_over_peak_all_H", max_scaled, 0.0, 1e-6);
+    vrow("adhesion_kernel", "max_err_over_peak_all_H", max_scaled, 0.0, 1e-6);
     /* area integrals: model 1's is 0.0101933 whatever H (spec 3); model
      * 2's is (209/1120)/H, from the polynomial (exact) */
     double worst1 = 0.0, worst2 = 0.0;
@@ -204,8 +176,8 @@ static int cmd_kernels(const char *outdir)
         worst2 = fmax(worst2, fabs(v2 * H / (209.0 / 1120.0) - 1.0));
     }
     /* 0.0101933 is given to 6 digits: relative 1e-5 */
-    row("adhesion_kernel", "model1_area_rel_err_all_H", worst1, 0.0, 1e-5);
-    row("adhesion_kernel", "model2_area_times_H_rel_err_all_H", worst2, 0.0,
+    vrow("adhesion_kernel", "model1_area_rel_err_all_H", worst1, 0.0, 1e-5);
+    vrow("adhesion_kernel", "model2_area_times_H_rel_err_all_H", worst2, 0.0,
         1e-5);
     return MC_OK;
 }
@@ -254,7 +226,7 @@ static struct pview pview(const struct disc_run *d, const struct rf_frame *f,
     return v;
 }
 
-static int cmd_disc(const char *dir, const char *outdir)
+static int disc(const char *dir, const char *outdir)
 {
     mc_error e;
     struct disc_run d;
@@ -264,7 +236,7 @@ static int cmd_disc(const char *dir, const char *outdir)
         fprintf(stderr, "msph-validate: %s\n", e.msg);
         return 2;
     }
-    FILE *dat = open_data(outdir, "static_disc.dat", &e);
+    FILE *dat = vopen_data(outdir, "static_disc.dat", &e);
     if (!dat) {
         rf_free_frame(&f);
         fprintf(stderr, "msph-validate: %s\n", e.msg);
@@ -326,20 +298,20 @@ static int cmd_disc(const char *dir, const char *outdir)
     /* spec microsph.md 2, static checks: the |n|V-weighted mean curvature
      * within 5 % of 1/R, n^.(-e_r) >= 0.95 at every interface particle,
      * the radial force integral within 7 % of sigma/R */
-    row("static_disc", "curvature_rel_err", fabs(kmean * R - 1.0), 0.0, 0.05);
+    vrow("static_disc", "curvature_rel_err", fabs(kmean * R - 1.0), 0.0, 0.05);
     /* the spec's bound per particle (cos >= 0.95) allows 18 degrees; a
      * disc resolved by R/dx >= 20 must do much better on average: 5
      * degrees (docs/validation.md) */
-    row("static_disc", "normal_angle_err_deg", amean, 0.0, 5.0);
-    row("static_disc", "normal_min_cos", mincos, 1.0, 0.05);
-    row("static_disc", "force_integral_rel_err",
+    vrow("static_disc", "normal_angle_err_deg", amean, 0.0, 5.0);
+    vrow("static_disc", "normal_min_cos", mincos, 1.0, 0.05);
+    vrow("static_disc", "force_integral_rel_err",
         fabs(fin / (2.0 * M_PI * R) / (sigma / R) - 1.0), 0.0, 0.07);
     /* a closed interface exerts no net force: 1 % of the total magnitude */
-    row("static_disc", "net_force_ratio", hypot(fx, fz) / fabs_sum, 0.0, 0.01);
+    vrow("static_disc", "net_force_ratio", hypot(fx, fz) / fabs_sum, 0.0, 0.01);
     return MC_OK;
 }
 
-static int cmd_laplace(const char *dir, const char *outdir)
+static int laplace(const char *dir, const char *outdir)
 {
     mc_error e;
     struct disc_run d;
@@ -353,8 +325,8 @@ static int cmd_laplace(const char *dir, const char *outdir)
                 "needs at least 3\n", dir, nf);
         return 2;
     }
-    FILE *hist = open_data(outdir, "laplace_history.dat", &e);
-    FILE *prof = hist ? open_data(outdir, "laplace_profile.dat", &e) : NULL;
+    FILE *hist = vopen_data(outdir, "laplace_history.dat", &e);
+    FILE *prof = hist ? vopen_data(outdir, "laplace_profile.dat", &e) : NULL;
     if (!prof) {
         if (hist)
             fclose(hist);
@@ -443,30 +415,25 @@ static int cmd_laplace(const char *dir, const char *outdir)
     /* the jump integrates the surface-tension force across the interface:
      * the force integral's 7 % (static checks) plus the acoustic and
      * spurious-current noise of a weakly compressible run: 10 % */
-    row("laplace", "dp_rel_err", fabs(jump - 1.0), 0.0, 0.10);
+    vrow("laplace", "dp_rel_err", fabs(jump - 1.0), 0.0, 0.10);
     /* at rest: the mean speed a small fraction of the capillary velocity
      * sqrt(sigma/(rho0 R)) */
-    row("laplace", "mean_speed_over_capillary", smax, 0.0, 0.05);
+    vrow("laplace", "mean_speed_over_capillary", smax, 0.0, 0.05);
     return MC_OK;
 }
 
-int main(int argc, char **argv)
+int cmd_kernels(int n, char **arg)
 {
-    gsl_set_error_handler_off();
-    int st;
-    if (argc == 3 && !strcmp(argv[1], "kernels"))
-        st = cmd_kernels(argv[2]);
-    else if (argc == 4 && !strcmp(argv[1], "disc"))
-        st = cmd_disc(argv[2], argv[3]);
-    else if (argc == 4 && !strcmp(argv[1], "laplace"))
-        st = cmd_laplace(argv[2], argv[3]);
-    else {
-        fprintf(stderr, "usage: msph-validate kernels OUTDIR\n"
-                        "       msph-validate disc RUN OUTDIR\n"
-                        "       msph-validate laplace RUN OUTDIR\n");
-        return 2;
-    }
-    if (st != MC_OK)
-        return 2;
-    return nfail ? 1 : 0;
+    (void)n;
+    return kernels(arg[0]);
+}
+int cmd_disc(int n, char **arg)
+{
+    (void)n;
+    return disc(arg[0], arg[1]);
+}
+int cmd_laplace(int n, char **arg)
+{
+    (void)n;
+    return laplace(arg[0], arg[1]);
 }

@@ -31,13 +31,19 @@ int rf_read_indat(const char *dir, struct rf_indat *in, mc_error *e)
         return MC_EINPUT;
     }
     const double *v = f.v; /* one value per line, line n at v[n - 1] */
+    in->periodic_x = (int)v[5];
+    in->B = v[11];
     in->rho0 = v[15];
+    in->viscos = v[16];
     in->vlx = v[18];
     in->vlz = v[20];
     in->dx = v[21];
+    in->dz = v[23];
     in->h = v[24];
     in->np = (long)v[25];
     in->nb = (long)v[26];
+    in->nbf = (long)v[27];
+    in->tmax = v[30];
     in->out = v[31];
     lf_free(&f);
     return MC_OK;
@@ -137,4 +143,59 @@ void rf_free_frame(struct rf_frame *f)
 {
     lf_free(&f->part);
     lf_free(&f->cpart);
+}
+
+int rf_load_part(const char *dir, int k, long np, lf_file *part, mc_error *e)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/PART_%04d", dir, k);
+    int st = load(path, part, e);
+    if (st == MC_OK && (part->nrows != np || part->ncols != 7)) {
+        mc_seterr(e, "%s: %ld rows of %d columns, expected %ld of 7", path,
+                  part->nrows, part->ncols, np);
+        st = MC_EINPUT;
+    }
+    if (st != MC_OK)
+        lf_free(part);
+    return st;
+}
+
+void rf_free_part(lf_file *part) { lf_free(part); }
+
+int rf_read_times(const char *dir, double **t, int *n, mc_error *e)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/DT", dir);
+    char *text;
+    long nbytes;
+    int st = util_read_file(path, &text, &nbytes, e);
+    if (st != MC_OK)
+        return st;
+    long cap = 1;
+    for (long i = 0; i < nbytes; i++)
+        cap += text[i] == '\n';
+    *t = malloc(cap * sizeof **t);
+    *n = 0;
+    int line = 0;
+    for (char *p = text, *next; p < text + nbytes; p = next) {
+        char *end = memchr(p, '\n', text + nbytes - p);
+        next = end ? end + 1 : text + nbytes;
+        if (end)
+            *end = '\0';
+        if (++line == 1)
+            continue; /* the header " time dt1 dt2 dt_new" */
+        double v;
+        if (sscanf(p, "%lf", &v) != 1) {
+            if (strspn(p, " \r\t") == strlen(p))
+                continue;
+            mc_seterr(e, "%s line %d: no time in the first column", path, line);
+            free(*t);
+            *t = NULL;
+            free(text);
+            return MC_EINPUT;
+        }
+        (*t)[(*n)++] = v;
+    }
+    free(text);
+    return MC_OK;
 }

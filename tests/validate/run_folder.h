@@ -10,11 +10,16 @@
 
 /* the INDAT values the metrics need (line numbers of file-formats.md 2.1) */
 struct rf_indat {
+    int periodic_x;  /* line 6 */
+    double B;        /* line 12 */
     double rho0;     /* line 16 */
+    double viscos;   /* line 17, nu (laminar, SPS) or alpha (artificial) */
     double vlx, vlz; /* lines 19, 21 */
-    double dx;       /* line 22 */
+    double dx, dz;   /* lines 22, 24 */
     double h;        /* line 25 */
     long np, nb;     /* lines 26, 27 */
+    long nbf;        /* line 28 */
+    double tmax;     /* line 31 */
     double out;      /* line 32, the snapshot interval */
 };
 
@@ -47,6 +52,18 @@ int rf_count_frames(const char *dir);
 int rf_load_frame(const char *dir, int k, long np, struct rf_frame *f,
                   mc_error *e);
 void rf_free_frame(struct rf_frame *f);
+
+/* snapshot k (1-based) of a run with or without Micro-SPH options: PART_k
+ * only (columns x z u w rho p m), checked to have np rows */
+int rf_load_part(const char *dir, int k, long np, lf_file *part, mc_error *e);
+void rf_free_part(lf_file *part);
+
+/* the times of the snapshots, from the first column of DT (spec
+ * file-formats.md 3.3): *t[k-1] is the time of PART_k, *n the number of
+ * lines after the header.  DT has one line per PART, DETPART and EPART
+ * snapshot, so this mapping holds for runs without DETPART output (the
+ * validation decks); the caller frees *t. */
+int rf_read_times(const char *dir, double **t, int *n, mc_error *e);
 
 /* row i (1-based particle index) of a table */
 static inline const double *rf_row(const lf_file *t, long i)
