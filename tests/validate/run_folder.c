@@ -31,7 +31,11 @@ int rf_read_indat(const char *dir, struct rf_indat *in, mc_error *e)
         return MC_EINPUT;
     }
     const double *v = f.v; /* one value per line, line n at v[n - 1] */
+    in->kernel = (int)v[0];
+    in->viscosity = (int)v[3];
+    in->ibc = (int)v[4];
     in->periodic_x = (int)v[5];
+    in->lattice = (int)v[8];
     in->B = v[11];
     in->rho0 = v[15];
     in->viscos = v[16];
@@ -45,6 +49,7 @@ int rf_read_indat(const char *dir, struct rf_indat *in, mc_error *e)
     in->nbf = (long)v[27];
     in->tmax = v[30];
     in->out = v[31];
+    in->kernel_correction = f.nrows >= 40 ? (int)v[39] : 0;
     lf_free(&f);
     return MC_OK;
 }
@@ -76,6 +81,9 @@ int rf_read_microsph(const char *dir, struct rf_microsph *ms, mc_error *e)
         if (!strcmp(key, "sigma")) {
             ok = sscanf(rest, "%lf", &ms->sigma) == 1;
             have_sigma = ok;
+        } else if (!strcmp(key, "body_force")) {
+            ok = sscanf(rest, "%lf %lf", &ms->body_force[0],
+                        &ms->body_force[1]) == 2;
         } else if (!strcmp(key, "coloured_phase")) {
             ok = sscanf(rest, "%d", &ms->coloured_phase) == 1;
         } else if (!strcmp(key, "region")) {
@@ -145,19 +153,33 @@ void rf_free_frame(struct rf_frame *f)
     lf_free(&f->cpart);
 }
 
-int rf_load_part(const char *dir, int k, long np, lf_file *part, mc_error *e)
+/* a particle table DIR/NAME with np rows of 7 columns */
+static int load_table(const char *dir, const char *name, long np, lf_file *t,
+                      mc_error *e)
 {
     char path[1024];
-    snprintf(path, sizeof path, "%s/PART_%04d", dir, k);
-    int st = load(path, part, e);
-    if (st == MC_OK && (part->nrows != np || part->ncols != 7)) {
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    int st = load(path, t, e);
+    if (st == MC_OK && (t->nrows != np || t->ncols != 7)) {
         mc_seterr(e, "%s: %ld rows of %d columns, expected %ld of 7", path,
-                  part->nrows, part->ncols, np);
+                  t->nrows, t->ncols, np);
         st = MC_EINPUT;
     }
     if (st != MC_OK)
-        lf_free(part);
+        lf_free(t);
     return st;
+}
+
+int rf_load_part(const char *dir, int k, long np, lf_file *part, mc_error *e)
+{
+    char name[32];
+    snprintf(name, sizeof name, "PART_%04d", k);
+    return load_table(dir, name, np, part, e);
+}
+
+int rf_load_ipart(const char *dir, long np, lf_file *ipart, mc_error *e)
+{
+    return load_table(dir, "IPART", np, ipart, e);
 }
 
 void rf_free_part(lf_file *part) { lf_free(part); }

@@ -10,7 +10,11 @@
 
 /* the INDAT values the metrics need (line numbers of file-formats.md 2.1) */
 struct rf_indat {
+    int kernel;      /* line 1 */
+    int viscosity;   /* line 4: 1 artificial, 2 laminar, 3 laminar + SPS */
+    int ibc;         /* line 5: 1 Monaghan, 2 Dalrymple */
     int periodic_x;  /* line 6 */
+    int lattice;     /* line 9 */
     double B;        /* line 12 */
     double rho0;     /* line 16 */
     double viscos;   /* line 17, nu (laminar, SPS) or alpha (artificial) */
@@ -21,6 +25,7 @@ struct rf_indat {
     long nbf;        /* line 28 */
     double tmax;     /* line 31 */
     double out;      /* line 32, the snapshot interval */
+    int kernel_correction; /* line 40 */
 };
 
 /* a circular region of MICROSPH (kind 2): phase, centre, radius */
@@ -31,6 +36,7 @@ struct rf_disc {
 
 struct rf_microsph {
     double sigma;
+    double body_force[2]; /* fx, fz */
     int coloured_phase;
     int ndisc;
     struct rf_disc disc; /* the last circle region (it overrides the others) */
@@ -56,6 +62,9 @@ void rf_free_frame(struct rf_frame *f);
 /* snapshot k (1-based) of a run with or without Micro-SPH options: PART_k
  * only (columns x z u w rho p m), checked to have np rows */
 int rf_load_part(const char *dir, int k, long np, lf_file *part, mc_error *e);
+
+/* the initial particles IPART (the same columns), checked to have np rows */
+int rf_load_ipart(const char *dir, long np, lf_file *ipart, mc_error *e);
 void rf_free_part(lf_file *part);
 
 /* the times of the snapshots, from the first column of DT (spec

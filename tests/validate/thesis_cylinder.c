@@ -81,58 +81,33 @@ struct cyl_run {
     double wdp;           /* tensile correction: W at the reference spacing */
 };
 
-/* INDAT line n (1-based) of a text: its first number */
-static int indat_value(const char *text, int n, double *v)
-{
-    const char *p = text;
-    for (int l = 1; l < n && p; l++) {
-        p = strchr(p, '\n');
-        if (p)
-            p++;
-    }
-    if (!p)
-        return 0;
-    char *end;
-    *v = strtod(p, &end);
-    return end != p;
-}
-
 static int read_run(const char *dir, struct cyl_run *r, mc_error *e)
 {
     memset(r, 0, sizeof *r);
-    char path[1024];
-    char *text;
-    long n;
-    snprintf(path, sizeof path, "%s/INDAT", dir);
-    int st = util_read_file(path, &text, &n, e);
-    if (st != MC_OK)
+    struct rf_indat in;
+    struct rf_microsph ms;
+    int st;
+    if ((st = rf_read_indat(dir, &in, e)) != MC_OK ||
+        (st = rf_read_microsph(dir, &ms, e)) != MC_OK)
         return st;
-    static const int lines[] = {1, 4, 5, 6, 9, 12, 16, 17, 22, 24, 25, 26,
-                                27, 31, 32, 40};
-    double v[16];
-    for (int k = 0; k < 16; k++)
-        if (!indat_value(text, lines[k], &v[k])) {
-            mc_seterr(e, "%s line %d: no number", path, lines[k]);
-            free(text);
-            return MC_EINPUT;
-        }
-    free(text);
-    r->kernel = (int)v[0];
-    r->visc = (int)v[1];
-    r->ibc = (int)v[2];
-    r->periodic = (int)v[3];
-    r->lattice = (int)v[4];
-    r->B = v[5];
-    r->rho0 = v[6];
-    r->viscos = v[7];
-    r->dx = v[8];
-    r->dz = v[9];
-    r->h = v[10];
-    r->np = (long)v[11];
-    r->nb = (long)v[12];
-    r->tmax = v[13];
-    r->out = v[14];
-    r->kcorr = (int)v[15];
+    r->kernel = in.kernel;
+    r->visc = in.viscosity;
+    r->ibc = in.ibc;
+    r->periodic = in.periodic_x;
+    r->lattice = in.lattice;
+    r->B = in.B;
+    r->rho0 = in.rho0;
+    r->viscos = in.viscos;
+    r->dx = in.dx;
+    r->dz = in.dz;
+    r->h = in.h;
+    r->np = in.np;
+    r->nb = in.nb;
+    r->tmax = in.tmax;
+    r->out = in.out;
+    r->kcorr = in.kernel_correction;
+    r->fx = ms.body_force[0];
+    r->fz = ms.body_force[1];
     if (r->ibc != 2 || r->kcorr == 2 || (r->visc != 1 && r->visc != 2) ||
         (r->kernel != 1 && r->kernel != 2 && r->kernel != 3 &&
          r->kernel != 5)) {
@@ -140,24 +115,11 @@ static int read_run(const char *dir, struct cyl_run *r, mc_error *e)
                   "Dalrymple boundaries (IBC 2, found %d), no gradient "
                   "correction (found %d), artificial or laminar viscosity "
                   "(found %d) and kernels 1, 2, 3, 5 (found %d)",
-                  path, r->ibc, r->kcorr, r->visc, r->kernel);
-        return MC_EINPUT;
-    }
-    /* the body force: MICROSPH line "body_force fx fz" */
-    snprintf(path, sizeof path, "%s/MICROSPH", dir);
-    st = util_read_file(path, &text, &n, e);
-    if (st != MC_OK)
-        return st;
-    const char *b = strstr(text, "body_force");
-    int ok = b && sscanf(b + strlen("body_force"), "%lf %lf", &r->fx,
-                         &r->fz) == 2;
-    free(text);
-    if (!ok) {
-        mc_seterr(e, "%s: no body_force line", path);
+                  dir, r->ibc, r->kcorr, r->visc, r->kernel);
         return MC_EINPUT;
     }
     if (!(r->fx > 0.0)) {
-        mc_seterr(e, "%s: the body force in x must be positive", path);
+        mc_seterr(e, "%s/MICROSPH: the body force in x must be positive", dir);
         return MC_EINPUT;
     }
     r->c0 = sqrt(7.0 * r->B / r->rho0);

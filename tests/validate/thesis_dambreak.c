@@ -122,25 +122,6 @@ static void frame_measure(const lf_file *p, long nb, double xwall_min,
     *nlost = lost;
 }
 
-static int load_ipart(const char *dir, long np, lf_file *f, mc_error *e)
-{
-    char path[1024];
-    snprintf(path, sizeof path, "%s/IPART", dir);
-    memset(f, 0, sizeof *f);
-    f->kind = lf_kind_of_name(path);
-    int st = util_read_file(path, &f->bytes, &f->nbytes, e);
-    if (st == MC_OK)
-        st = lf_parse(f, path, e);
-    if (st == MC_OK && (f->nrows != np || f->ncols != 7)) {
-        mc_seterr(e, "%s: %ld rows of %d columns, expected %ld of 7", path,
-                  f->nrows, f->ncols, np);
-        st = MC_EINPUT;
-    }
-    if (st != MC_OK)
-        lf_free(f);
-    return st;
-}
-
 /* linear interpolation of y(x) at xq, x ascending; NaN outside */
 static double interp(const double *x, const double *y, int n, double xq)
 {
@@ -175,7 +156,7 @@ static int dambreak(const char *dir, const char *outdir, const char *ref)
         return 2;
     }
     lf_file p;
-    if (load_ipart(dir, in.np, &p, &e) != MC_OK) {
+    if (rf_load_ipart(dir, in.np, &p, &e) != MC_OK) {
         fprintf(stderr, "msph-validate: %s\n", e.msg);
         free(times);
         return 2;

@@ -62,36 +62,6 @@ static double series(double y, double t, double F, double nu, double l)
     return u;
 }
 
-/* the body force of MICROSPH (docs/microsph.md "The MICROSPH file") */
-static int read_body_force(const char *dir, double *fx, double *fz, mc_error *e)
-{
-    char path[1024];
-    snprintf(path, sizeof path, "%s/MICROSPH", dir);
-    char *text;
-    long n;
-    int st = util_read_file(path, &text, &n, e);
-    if (st != MC_OK)
-        return st;
-    int found = 0;
-    for (char *p = text; p && p < text + n;) {
-        char key[32];
-        int used;
-        if (sscanf(p, "%31s%n", key, &used) == 1 && !strcmp(key, "body_force"))
-            found = sscanf(p + used, "%lf %lf", fx, fz) == 2;
-        p = strchr(p, '\n');
-        if (p)
-            p++;
-        if (found)
-            break;
-    }
-    free(text);
-    if (!found) {
-        mc_seterr(e, "%s: no body_force line with two values", path);
-        return MC_EINPUT;
-    }
-    return MC_OK;
-}
-
 struct prun {
     struct rf_indat in;
     double F, nu, zlo, l, u0;
@@ -160,14 +130,15 @@ static int poiseuille(const char *dir, const char *outdir)
 {
     mc_error e;
     struct prun r = {0};
-    double fz;
+    struct rf_microsph ms;
     lf_file p1;
     if (rf_read_indat(dir, &r.in, &e) != MC_OK ||
-        read_body_force(dir, &r.F, &fz, &e) != MC_OK ||
+        rf_read_microsph(dir, &ms, &e) != MC_OK ||
         rf_read_times(dir, &r.t, &r.nt, &e) != MC_OK) {
         fprintf(stderr, "msph-validate: %s\n", e.msg);
         return 2;
     }
+    r.F = ms.body_force[0];
     r.nf = rf_count_frames(dir);
     if (r.nf < 2 || r.nt < r.nf) {
         fprintf(stderr, "msph-validate: %s: %d snapshots and %d DT lines\n",
