@@ -31,13 +31,15 @@
  *    line smaller than half a particle spacing is not resolved); the
  *    radius of the drop is R = 2/(kappa_left + kappa_right).
  *
- * Rows (reference 1, tolerance 0), one per adhesion model:
+ * Rows (reference 1, tolerance 0), one per adhesion model and the
+ * issue's row for both:
  *   radius_monotone_model1, radius_monotone_model2 = 1 when kappa strictly
  *   increases (R strictly decreases from inf) over beta = 0, 2, 5, 10 (the
  *   thesis' claim, 3.4.1 and Table 6: "decreasing as the increasing of
  *   beta"; spec microsph.md 6 compares the trend and R/w, not absolute
  *   radii, because beta does not transfer between models or resolutions,
- *   spec microsph.md 3).  A broken-up run makes its model's row 0.  There
+ *   spec microsph.md 3).  A broken-up run makes its model's row 0.
+ *   radius_monotone = 1 when both model rows are 1.  There
  *   is no tolerance to argue on a yes/no property.  R, R/w, kappa, the
  *   fit rms, H = 2h, the largest density deviation and speed, and the
  *   particles outside the main drop are printed (stderr) per run, beside
@@ -317,6 +319,7 @@ int cmd_parallel_plates(int narg, char **arg)
                 tab, q->w, tab / q->w);
     }
     fprintf(fy, "# model beta R_left R_right R R/w kappa broken H w/R\n");
+    int both = 1; /* the issue's row: both models monotone */
     for (int model = 1; model <= 2; model++) {
         /* this model's runs and the beta = 0 ones, beta rising */
         int idx[MAXRUN], n = 0;
@@ -347,7 +350,9 @@ int cmd_parallel_plates(int narg, char **arg)
         char metric[64];
         snprintf(metric, sizeof metric, "radius_monotone_model%d", model);
         vrow(CASE, metric, mono, 1, 0);
+        both = both && mono;
     }
+    vrow(CASE, "radius_monotone", both, 1, 0);
 done:
     for (int r = 0; r < nrun; r++) {
         free(run[r].x);
