@@ -45,6 +45,30 @@ static void put_double(FILE *f, double v)
     fputs(s, f);
 }
 
+/* whole lines: write(f,*) 'key', v (one integer, or n reals) */
+static void line_int(FILE *f, const char *key, int v)
+{
+    put_key(f, key);
+    put_int(f, v);
+    fputc('\n', f);
+}
+
+static void line_reals(FILE *f, const char *key, int n, const float *v)
+{
+    put_key(f, key);
+    for (int k = 0; k < n; k++)
+        put_real(f, v[k]);
+    fputc('\n', f);
+}
+
+static void line_doubles(FILE *f, const char *key, int n, const double *v)
+{
+    put_key(f, key);
+    for (int k = 0; k < n; k++)
+        put_double(f, v[k]);
+    fputc('\n', f);
+}
+
 int write_microsph(struct gen_state *g)
 {
     FILE *f;
@@ -67,47 +91,18 @@ int write_microsph(struct gen_state *g)
     }
 
     GEN_TRY(open_out(g, "MICROSPH", &f));
-    put_key(f, "nphase");
-    put_int(f, g->ms_nph);
-    fputc('\n', f);
-    put_key(f, "coloured_phase");
-    put_int(f, g->ms_icol);
-    fputc('\n', f);
-    put_key(f, "sigma");
-    put_real(f, g->ms_sigma);
-    fputc('\n', f);
-    put_key(f, "eps_n");
-    put_real(f, g->ms_epsn);
-    fputc('\n', f);
-    put_key(f, "adhesion_model");
-    put_int(f, g->ms_iadh);
-    fputc('\n', f);
-    put_key(f, "gamma");
-    put_real(f, g->ms_gamma);
-    fputc('\n', f);
-    put_key(f, "gravity");
-    put_real(f, g->ms_grav[0]);
-    put_real(f, g->ms_grav[1]);
-    fputc('\n', f);
-    put_key(f, "body_force");
-    put_real(f, g->ms_body[0]);
-    put_real(f, g->ms_body[1]);
-    fputc('\n', f);
-    put_key(f, "interface_label");
-    put_real(f, g->ms_label[0]);
-    put_real(f, g->ms_label[1]);
-    fputc('\n', f);
-    put_key(f, "viscosity");
-    for (k = 0; k < g->ms_nph; k++)
-        put_real(f, vis[k]);
-    fputc('\n', f);
-    put_key(f, "beta");
-    for (k = 0; k < g->ms_nph; k++)
-        put_real(f, bet[k]);
-    fputc('\n', f);
-    put_key(f, "nregion");
-    put_int(f, g->ms_nreg);
-    fputc('\n', f);
+    line_int(f, "nphase", g->ms_nph);
+    line_int(f, "coloured_phase", g->ms_icol);
+    line_reals(f, "sigma", 1, &g->ms_sigma);
+    line_reals(f, "eps_n", 1, &g->ms_epsn);
+    line_int(f, "adhesion_model", g->ms_iadh);
+    line_reals(f, "gamma", 1, &g->ms_gamma);
+    line_reals(f, "gravity", 2, g->ms_grav);
+    line_reals(f, "body_force", 2, g->ms_body);
+    line_reals(f, "interface_label", 2, g->ms_label);
+    line_reals(f, "viscosity", g->ms_nph, vis);
+    line_reals(f, "beta", g->ms_nph, bet);
+    line_int(f, "nregion", g->ms_nreg);
     for (k = 0; k < g->ms_nreg; k++) {
         put_key(f, "region");
         put_int(f, g->ms_rph[k]);
@@ -121,19 +116,10 @@ int write_microsph(struct gen_state *g)
         put_int(f, g->ms_ln[14] > 0 ? 1 : 0);
         put_real(f, g->ms_uceil);
         fputc('\n', f);
-        put_key(f, "ncylinder");
-        put_int(f, g->ms_ncyl);
-        fputc('\n', f);
-        for (k = 0; k < g->ms_ncyl; k++) {
-            put_key(f, "cylinder");
-            for (int j = 0; j < 3; j++)
-                put_double(f, g->ms_cyl[k][j]);
-            fputc('\n', f);
-        }
-        put_key(f, "fluid_offset");
-        put_double(f, g->ms_off[0]);
-        put_double(f, g->ms_off[1]);
-        fputc('\n', f);
+        line_int(f, "ncylinder", g->ms_ncyl);
+        for (k = 0; k < g->ms_ncyl; k++)
+            line_doubles(f, "cylinder", 3, g->ms_cyl[k]);
+        line_doubles(f, "fluid_offset", 2, g->ms_off);
     }
     return close_out(g, "MICROSPH", f);
 }
