@@ -149,37 +149,16 @@ c --- the option lines, up to END MICRO-SPH
      &        trim(fmt_int(ms_iadh))//' is not 1 (fourth-root '//
      &        'kernel) or 2 (Lennard-Jones-like kernel)')
       else if (kw .eq. 6) then
-         call msph_vals('R', 1, ms_nphmax, trim(it), n)
-         ms_nbeta = n
-         do k = 1, n
-            ms_beta(k) = dk_vr(k)
-            if (ms_beta(k) .lt. 0.) call gen_fail(dk_lineno, trim(it),
-     &           'value '//trim(fmt_int(k))//' = '//
-     &           trim(fmt_real(ms_beta(k)))//' must be >= 0')
-         end do
+         call msph_phase_vals(trim(it), ms_beta, ms_nbeta, .false.)
       else if (kw .eq. 7) then
          call msph_vals('R', 1, 1, trim(it), n)
          ms_gamma = dk_vr(1)
          if (ms_gamma .lt. 0.) call gen_fail(dk_lineno, trim(it),
      &        'gamma = '//trim(fmt_real(ms_gamma))//' must be >= 0')
       else if (kw .eq. 8) then
-         call msph_vals('R', 1, ms_nphmax, trim(it), n)
-         ms_nvis = n
-         do k = 1, n
-            ms_vis(k) = dk_vr(k)
-            if (ms_vis(k) .lt. 0.) call gen_fail(dk_lineno, trim(it),
-     &           'value '//trim(fmt_int(k))//' = '//
-     &           trim(fmt_real(ms_vis(k)))//' must be >= 0')
-         end do
+         call msph_phase_vals(trim(it), ms_vis, ms_nvis, .false.)
       else if (kw .eq. 9) then
-         call msph_vals('R', 1, ms_nphmax, trim(it), n)
-         ms_nrho = n
-         do k = 1, n
-            ms_rho(k) = dk_vr(k)
-            if (ms_rho(k) .le. 0.) call gen_fail(dk_lineno, trim(it),
-     &           'value '//trim(fmt_int(k))//' = '//
-     &           trim(fmt_real(ms_rho(k)))//' must be > 0')
-         end do
+         call msph_phase_vals(trim(it), ms_rho, ms_nrho, .true.)
       else if (kw .eq. 10) then
          call msph_vals('R', 1, 1, trim(it), n)
          ms_c0 = dk_vr(1)

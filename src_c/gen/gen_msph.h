@@ -38,6 +38,11 @@ int msph_conv(struct gen_state *g, char type, const char *tok, int n, int j,
 int msph_vals(struct gen_state *g, char type, int nmin, int nmax,
               const char *item, int *n);
 
+/* msph_phase_vals.c: 1 to MS_NPHMAX REAL*4 values of a one-or-per-phase
+ * keyword into v[0..*nv-1], each >= 0 (> 0 when strict) */
+int msph_phase_vals(struct gen_state *g, const char *item, float *v, int *nv,
+                    int strict);
+
 /* msph_regions_box.c: every region inside the box [0, LX] x [0, LZ] */
 int msph_regions_box(struct gen_state *g);
 

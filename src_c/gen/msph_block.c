@@ -77,15 +77,7 @@ static int option(struct gen_state *g, int kw)
                             fmt_int(g->ms_iadh).s);
         break;
     case 6:
-        GEN_TRY(msph_vals(g, 'R', 1, MS_NPHMAX, it, &n));
-        g->ms_nbeta = n;
-        for (int k = 0; k < n; k++) {
-            g->ms_beta[k] = vr[k];
-            if (g->ms_beta[k] < 0.f)
-                return gen_fail(g, MSPH_EINPUT, ln, it,
-                                "value %s = %s must be >= 0", fmt_int(k + 1).s,
-                                fmt_real(g->ms_beta[k]).s);
-        }
+        GEN_TRY(msph_phase_vals(g, it, g->ms_beta, &g->ms_nbeta, 0));
         break;
     case 7:
         GEN_TRY(msph_vals(g, 'R', 1, 1, it, &n));
@@ -95,26 +87,10 @@ static int option(struct gen_state *g, int kw)
                             fmt_real(g->ms_gamma).s);
         break;
     case 8:
-        GEN_TRY(msph_vals(g, 'R', 1, MS_NPHMAX, it, &n));
-        g->ms_nvis = n;
-        for (int k = 0; k < n; k++) {
-            g->ms_vis[k] = vr[k];
-            if (g->ms_vis[k] < 0.f)
-                return gen_fail(g, MSPH_EINPUT, ln, it,
-                                "value %s = %s must be >= 0", fmt_int(k + 1).s,
-                                fmt_real(g->ms_vis[k]).s);
-        }
+        GEN_TRY(msph_phase_vals(g, it, g->ms_vis, &g->ms_nvis, 0));
         break;
     case 9:
-        GEN_TRY(msph_vals(g, 'R', 1, MS_NPHMAX, it, &n));
-        g->ms_nrho = n;
-        for (int k = 0; k < n; k++) {
-            g->ms_rho[k] = vr[k];
-            if (g->ms_rho[k] <= 0.f)
-                return gen_fail(g, MSPH_EINPUT, ln, it,
-                                "value %s = %s must be > 0", fmt_int(k + 1).s,
-                                fmt_real(g->ms_rho[k]).s);
-        }
+        GEN_TRY(msph_phase_vals(g, it, g->ms_rho, &g->ms_nrho, 1));
         break;
     case 10:
         GEN_TRY(msph_vals(g, 'R', 1, 1, it, &n));
