@@ -2,6 +2,7 @@
 #
 #   make                 build everything into build/
 #   make run             build, run the default case (inputs/dambreak.txt) with msph
+#                        (DECK=deck.txt another deck, RUN_DIR=folder another folder)
 #   make test            build and run the whole test suite
 #   make reference       regenerate the stored legacy outputs compare/reference/
 #   make list-modules    the modules that exist in legacy_f and in src_c
@@ -194,9 +195,12 @@ endif
 -include tests/validate/validate.mk
 
 # ---------------------------------------------------------------- running
-DECK ?= inputs/dambreak.txt
+# make run [DECK=deck.txt] [RUN_DIR=folder]: the folder's parents are
+# created; an older run there is replaced only when the new one succeeds
+DECK    ?= inputs/dambreak.txt
+RUN_DIR ?= out/$(basename $(notdir $(DECK)))
 run: all
-	@tests/tools/run_msph.sh $(DECK) out/$(basename $(notdir $(DECK)))
+	@tests/tools/run_msph.sh "$(DECK)" "$(RUN_DIR)"
 
 test: all
 	@tests/run_tests.sh

@@ -70,13 +70,16 @@ static int solve_here(int quiet, msph_error *e)
     return kind == 8 ? msph_solve_xz8(&opt, e) : msph_solve(&opt, e);
 }
 
-/* mkdir -p */
+/* mkdir -p: PATH and its missing parents; an error names the first
+ * folder that cannot be made, or PATH when it exists but is no folder */
 static int make_folder(const char *path, msph_error *e)
 {
     char buf[4096];
-    snprintf(buf, sizeof buf, "%s", path);
+    if (snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf)
+        return msph_error_set(e, MSPH_EIO, path, 0, NULL,
+                              "the folder name is too long");
     for (char *p = buf + 1; *p; p++) {
-        if (*p != '/')
+        if (*p != '/' || p[-1] == '/')
             continue;
         *p = '\0';
         if (mkdir(buf, 0777) != 0 && errno != EEXIST)
@@ -88,6 +91,11 @@ static int make_folder(const char *path, msph_error *e)
     if (mkdir(buf, 0777) != 0 && errno != EEXIST)
         return msph_error_set(e, MSPH_EIO, buf, 0, NULL,
                               "cannot create the folder: %s", strerror(errno));
+    struct stat sb;
+    if (stat(buf, &sb) != 0 || !S_ISDIR(sb.st_mode))
+        return msph_error_set(e, MSPH_EIO, buf, 0, NULL,
+                              "cannot create the folder: %s",
+                              "a file of that name is in the way");
     return MSPH_OK;
 }
 
