@@ -4,6 +4,7 @@
 #   make run             build, run the default case (inputs/dambreak.txt) with msph
 #                        (DECK=deck.txt another deck, RUN_DIR=folder another folder)
 #   make test            build and run the whole test suite
+#   make check           build the C unit tests and run them
 #   make reference       regenerate the stored legacy outputs compare/reference/
 #   make list-modules    the modules that exist in legacy_f and in src_c
 #   make hybrid PORTED="a b"   legacy_f with those modules from src_c
@@ -11,28 +12,23 @@
 #   make test-sanitize   the C tests under AddressSanitizer + UBSan
 #   make validate        the Micro-SPH validation cases -> build/validation/summary.tsv
 #
-# Fidelity: no -ffast-math and no FMA contraction anywhere in code that must
-# reproduce the legacy bits (spec algorithm.md 16 item 8).
-
 SHELL    := /bin/bash
 BUILD    := build
 BIN      := $(BUILD)/bin
+include config.mk
 
-FC       := gfortran
-FFLAGS   := -O2 -g -ffp-contract=off -fno-fast-math -Wall \
-            -Wno-unused-dummy-argument -Wno-conversion
-CC       := gcc
-CFLAGS   := -std=c11 -O2 -g -Wall -Wextra -ffp-contract=off -fno-fast-math
-CDEPFLAGS = -MMD -MP
-OBJCOPY  := objcopy
-LD       := ld
-PKGS     := gsl hdf5
-
-.PHONY: all deps run test reference clean legacy_f list-modules hybrid \
+.PHONY: all deps run test check unit-tests reference clean legacy_f list-modules hybrid \
         hybrid-objects bench test-sanitize validate
 .SECONDARY: $(BUILD)/legacy_f/xz4/precision_kind.2D $(BUILD)/legacy_f/xz8/precision_kind.2D
 .SECONDEXPANSION:
-all: deps legacy_f $(BIN)/msph hybrid-objects
+# The dependency installer (tests/ensure_deps.sh) is a target of its own:
+# make looks for what is missing (ensure_deps.sh --check, a few dpkg and
+# PATH look-ups) and runs the installer, before anything is compiled, only
+# when something is.
+DEPS_MISSING := $(shell tests/ensure_deps.sh --check 2>/dev/null)
+DEPS         := $(if $(DEPS_MISSING),deps)
+
+all: legacy_f $(BIN)/msph hybrid-objects
 
 deps:
 	@tests/ensure_deps.sh
@@ -68,16 +64,16 @@ $(BUILD)/legacy_f/xz%/precision_kind.2D:
 	@mkdir -p $(@D)
 	@printf '      integer kind_p\n      parameter (kind_p = %s)\n' $* > $@
 
-$(BUILD)/legacy_f/xz4/%.o: legacy_f/%.f $(LF_INC) $(BUILD)/legacy_f/xz4/precision_kind.2D
+$(BUILD)/legacy_f/xz4/%.o: legacy_f/%.f $(LF_INC) $(BUILD)/legacy_f/xz4/precision_kind.2D | $(DEPS)
 	$(FC) $(FFLAGS) -I$(BUILD)/legacy_f/xz4 -Ilegacy_f -c "$<" -o "$@"
 
-$(BUILD)/legacy_f/xz8/%.o: legacy_f/%.f $(LF_INC) $(BUILD)/legacy_f/xz8/precision_kind.2D
+$(BUILD)/legacy_f/xz8/%.o: legacy_f/%.f $(LF_INC) $(BUILD)/legacy_f/xz8/precision_kind.2D | $(DEPS)
 	$(FC) $(FFLAGS) -I$(BUILD)/legacy_f/xz8 -Ilegacy_f -c "$<" -o "$@"
 
 $(BUILD)/legacy_f/solver_xz8.o: $(LF8_OBJ)
 	$(call xz8_merge,$(LF8_OBJ),$@)
 
-$(BUILD)/legacy_f/launcher.o: legacy_f/launcher/SPHYSICS_2D_main.f
+$(BUILD)/legacy_f/launcher.o: legacy_f/launcher/SPHYSICS_2D_main.f | $(DEPS)
 	@mkdir -p $(@D)
 	$(FC) $(FFLAGS) -c $< -o $@
 
@@ -85,7 +81,7 @@ $(BIN)/SPHYSICS_2D: $(BUILD)/legacy_f/launcher.o $(LF4_OBJ) $(BUILD)/legacy_f/so
 	@mkdir -p $(@D)
 	$(FC) -o $@ $^
 
-$(BUILD)/gen/%.o: legacy_f/gen/%.f $(GEN_INC)
+$(BUILD)/gen/%.o: legacy_f/gen/%.f $(GEN_INC) | $(DEPS)
 	@mkdir -p $(@D)
 	$(FC) $(FFLAGS) -Ilegacy_f/gen -c $< -o $@
 
@@ -94,29 +90,44 @@ $(BIN)/SPHYSICSgen_2D: $(GEN_OBJ)
 	$(FC) -o $@ $^
 
 # ---------------------------------------------------------------- C port
-# compat/*.c (but the kind-dependent state files) and src_c/gen/*.c are
-# compiled once; the solver modules src_c/*.c once per XZ kind.
-CINC       := -Icompat -Isrc_c -Isrc_c/gen
-COMPAT_XZ_SRC := compat/sph_state.c compat/common_state.c
-COMPAT_SRC := $(filter-out $(COMPAT_XZ_SRC),$(wildcard compat/*.c))
-COMPAT_OBJ := $(COMPAT_SRC:%.c=$(BUILD)/%.o)
+# The C code is in floors that may only include downwards; each floor has
+# its own include path, so that an include against the direction does not
+# compile (tests/test_layers.sh checks it, docs/architecture.md "Layers"):
+#   compat/io      gfortran-identical I/O, formatting, reading, intrinsics,
+#                  error records, atomic files: under everything
+#   src_c/state    the solver state (sph_state, sph_blocks, xz_kind)
+#   src_c          the C port, one module per legacy routine
+#   src_c/gen      the generator port (over compat/io only)
+#   compat/bind    the Fortran bindings of hybrid builds, over the port
+# compare/ and tests/validate/ sit on compat/io (and the port's headers
+# for msph-validate); the programs (msph.c) over the port and generator.
+IO_INC     := -Icompat/io
+STATE_INC  := -Isrc_c/state $(IO_INC)
+PORT_INC   := -Isrc_c $(STATE_INC)
+GENC_INC   := -Isrc_c/gen $(IO_INC)
+PROG_INC   := -Isrc_c -Isrc_c/gen $(STATE_INC)
+BIND_INC   := -Icompat/bind $(PORT_INC)
+
+IO_SRC     := $(wildcard compat/io/*.c)
+IO_OBJ     := $(IO_SRC:%.c=$(BUILD)/%.o)
+COMPAT_OBJ := $(IO_OBJ)
 GENC_SRC   := $(wildcard src_c/gen/*.c)
 GENC_OBJ   := $(GENC_SRC:%.c=$(BUILD)/%.o)
 SC_SRC     := $(filter-out src_c/msph.c,$(wildcard src_c/*.c))
 SC_NAMES   := $(notdir $(SC_SRC:.c=))
-sc_obj      = $(SC_NAMES:%=$(BUILD)/src_c/xz$(1)/%.o) $(BUILD)/compat/xz$(1)/sph_state.o
+sc_obj      = $(SC_NAMES:%=$(BUILD)/src_c/xz$(1)/%.o) $(BUILD)/src_c/state/xz$(1)/sph_state.o
 
-$(BUILD)/compat/%.o: compat/%.c
+$(BUILD)/compat/io/%.o: compat/io/%.c | $(DEPS)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(CDEPFLAGS) $(CINC) -c $< -o $@
+	$(CC) $(CFLAGS) $(CDEPFLAGS) $(IO_INC) -c $< -o $@
 
-$(BUILD)/src_c/gen/%.o: src_c/gen/%.c
+$(BUILD)/src_c/gen/%.o: src_c/gen/%.c | $(DEPS)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(CDEPFLAGS) $(CINC) -c $< -o $@
+	$(CC) $(CFLAGS) $(CDEPFLAGS) $(GENC_INC) -c $< -o $@
 
-$(BUILD)/src_c/msph.o: src_c/msph.c
+$(BUILD)/src_c/msph.o: src_c/msph.c | $(DEPS)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(CDEPFLAGS) $(CINC) -c $< -o $@
+	$(CC) $(CFLAGS) $(CDEPFLAGS) $(PROG_INC) -c $< -o $@
 
 # kind-dependent C: src_c modules, compat state files, Fortran interop.
 # The solver modules are compiled with link-time optimisation information
@@ -126,21 +137,24 @@ $(BUILD)/src_c/msph.o: src_c/msph.c
 # the pair loops.  LTO does not change the floating-point arithmetic.
 LTOFLAGS := -flto=auto -ffat-lto-objects
 define xz_rules
-$(BUILD)/src_c/xz$(1)/%.o: src_c/%.c
+$(BUILD)/src_c/xz$(1)/%.o: src_c/%.c | $(DEPS)
 	@mkdir -p $$(@D)
-	$(CC) $(CFLAGS) $(LTOFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(CINC) -c $$< -o $$@
-$(BUILD)/compat/xz$(1)/%.o: compat/%.c
+	$(CC) $(CFLAGS) $(LTOFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(PORT_INC) -c $$< -o $$@
+$(BUILD)/src_c/state/xz$(1)/%.o: src_c/state/%.c | $(DEPS)
 	@mkdir -p $$(@D)
-	$(CC) $(CFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(CINC) -c $$< -o $$@
-$(BUILD)/compat/fortran/xz$(1)/%.o: compat/fortran/%.c
+	$(CC) $(CFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(STATE_INC) -c $$< -o $$@
+$(BUILD)/compat/bind/xz$(1)/%.o: compat/bind/%.c | $(DEPS)
 	@mkdir -p $$(@D)
-	$(CC) $(CFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(CINC) -c $$< -o $$@
+	$(CC) $(CFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(BIND_INC) -c $$< -o $$@
+$(BUILD)/compat/bind/fortran/xz$(1)/%.o: compat/bind/fortran/%.c | $(DEPS)
+	@mkdir -p $$(@D)
+	$(CC) $(CFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(BIND_INC) -c $$< -o $$@
 endef
 $(eval $(call xz_rules,4))
 $(eval $(call xz_rules,8))
 
 # one kind's solver modules optimised together into one ordinary object
-$(BUILD)/src_c/lto_xz%.o: $(SC_NAMES:%=$(BUILD)/src_c/xz$$*/%.o) $(BUILD)/compat/xz$$*/sph_state.o
+$(BUILD)/src_c/lto_xz%.o: $(SC_NAMES:%=$(BUILD)/src_c/xz$$*/%.o) $(BUILD)/src_c/state/xz$$*/sph_state.o
 	$(CC) $(CFLAGS) -flto=auto -r -nostdlib -flinker-output=nolto-rel -o $@ $^
 
 $(BUILD)/src_c/solver_xz8.o: $(BUILD)/src_c/lto_xz8.o
@@ -155,7 +169,7 @@ $(BIN)/msph: $(BUILD)/src_c/msph.o $(BUILD)/src_c/lto_xz4.o $(BUILD)/src_c/solve
 # case (viscosity_laminar+SPS_2D.f <-> viscosity_laminar_sps_2d.c).
 # make hybrid PORTED="a b" builds build/bin/SPHYSICS_2D_hybrid: legacy_f
 # with exactly those modules taken from src_c.  Each module's interop file
-# compat/fortran/<m>.c holds weak definitions in both directions (Fortran
+# compat/bind/fortran/<m>.c holds weak definitions in both directions (Fortran
 # calling C, C calling Fortran); the link keeps the ones the composition
 # needs (docs/porting.md).
 LF_PAIRS   := $(shell for f in $(LF_NAMES); do echo "$$f"; done | awk '{m = tolower($$0); gsub(/\+/, "_", m); print $$0 ":" m}')
@@ -164,8 +178,8 @@ PORTED     ?=
 BAD_PORTED := $(filter-out $(MODULES),$(PORTED))
 hy_fortran  = $(foreach p,$(LF_PAIRS),$(if $(filter $(lastword $(subst :, ,$(p))),$(PORTED)),,$(BUILD)/legacy_f/xz$(1)/$(firstword $(subst :, ,$(p))).o))
 hy_obj      = $(call hy_fortran,$(1)) $(PORTED:%=$(BUILD)/src_c/xz$(1)/%.o) \
-              $(MODULES:%=$(BUILD)/compat/fortran/xz$(1)/%.o) \
-              $(BUILD)/compat/xz$(1)/common_state.o $(BUILD)/compat/xz$(1)/sph_state.o
+              $(MODULES:%=$(BUILD)/compat/bind/fortran/xz$(1)/%.o) \
+              $(BUILD)/compat/bind/xz$(1)/common_state.o $(BUILD)/src_c/state/xz$(1)/sph_state.o
 
 HYBRID_NAME ?= SPHYSICS_2D_hybrid
 HY_DIR      = $(BUILD)/hybrid/$(HYBRID_NAME)
@@ -175,9 +189,9 @@ list-modules:
 
 # every object a hybrid can need, so that hybrids only link
 hybrid-objects: $(BUILD)/legacy_f/launcher.o $(LF4_OBJ) $(LF8_OBJ) $(call sc_obj,4) $(call sc_obj,8) \
-                $(foreach k,4 8,$(MODULES:%=$(BUILD)/compat/fortran/xz$(k)/%.o) $(BUILD)/compat/xz$(k)/common_state.o)
+                $(foreach k,4 8,$(MODULES:%=$(BUILD)/compat/bind/fortran/xz$(k)/%.o) $(BUILD)/compat/bind/xz$(k)/common_state.o)
 
-hybrid: deps $(BUILD)/legacy_f/launcher.o $(call hy_obj,4) $(call hy_obj,8) $(COMPAT_OBJ)
+hybrid: $(DEPS) $(BUILD)/legacy_f/launcher.o $(call hy_obj,4) $(call hy_obj,8) $(COMPAT_OBJ)
 ifneq ($(BAD_PORTED),)
 	@echo "make hybrid: not a module: $(BAD_PORTED) (see make list-modules)" >&2; exit 2
 endif
@@ -194,6 +208,10 @@ endif
 # make validate: the Micro-SPH validation cases (tests/validate/validate.mk)
 -include tests/validate/validate.mk
 
+# ---------------------------------------------------------------- unit tests
+# make check: the C unit-test programs (tests/unit/unit.mk)
+include tests/unit/unit.mk
+
 # ---------------------------------------------------------------- running
 # make run [DECK=deck.txt] [RUN_DIR=folder]: the folder's parents are
 # created; an older run there is replaced only when the new one succeeds
@@ -202,7 +220,7 @@ RUN_DIR ?= out/$(basename $(notdir $(DECK)))
 run: all
 	@tests/tools/run_msph.sh "$(DECK)" "$(RUN_DIR)"
 
-test: all
+test: all unit-tests
 	@tests/run_tests.sh
 
 reference: all
@@ -211,10 +229,15 @@ reference: all
 bench: all
 	@tests/tools/bench.sh
 
-test-sanitize: deps
+test-sanitize: $(DEPS)
 	@tests/tools/sanitize.sh
 
 clean:
 	rm -rf $(BUILD)
 
 -include $(wildcard $(BUILD)/*/*.d $(BUILD)/*/*/*.d $(BUILD)/*/*/*/*.d)
+
+# make print-VAR: the value of a make variable (tests/test_layers.sh reads
+# the floors' include paths this way)
+print-%:
+	@echo '$($*)'

@@ -13,12 +13,12 @@ CMP_LIBS   = $(shell pkg-config --libs $(CMP_PKGS))
 all: $(BIN)/msph-compare
 msph-compare: $(BIN)/msph-compare
 
-$(BUILD)/compare/%.o: compare/%.c $(CMP_HDR) compare/compare.mk | deps
+$(BUILD)/compare/%.o: compare/%.c $(CMP_HDR) compare/compare.mk | $(DEPS)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(CMP_CFLAGS) -Icompat -c $< -o $@
+	$(CC) $(CFLAGS) $(CMP_CFLAGS) -Icompare $(IO_INC) -c $< -o $@
 
-# the gfortran layouts come from compat/ (one implementation for msph,
+# the gfortran layouts come from compat/io/ (one implementation for msph,
 # the generator port and msph-compare)
-$(BIN)/msph-compare: $(CMP_OBJ) $(BUILD)/compat/fortran_format.o
+$(BIN)/msph-compare: $(CMP_OBJ) $(BUILD)/compat/io/fortran_format.o
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -o $@ $^ $(CMP_LIBS) -lm

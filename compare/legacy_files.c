@@ -288,7 +288,7 @@ float lf_to_float(double v)
 
 /* ------------------------------------------------------------ writers */
 
-/* the field writers are compat/fortran_format's (gfortran's layouts) */
+/* the field writers are compat/io/fortran_format's (gfortran's layouts) */
 void lf_fmt_e16_8(double v, char out[17])
 {
     fort_e16_8(v, out);

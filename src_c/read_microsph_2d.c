@@ -1,6 +1,6 @@
 /* read_microsph_2d.c -- MICROSPH: one item per line, a keyword and its
  * list-directed values in a fixed order (docs/microsph.md); the values are
- * converted as gfortran's list-directed READ does (compat/list_directed);
+ * converted as gfortran's list-directed READ does (compat/io/list_directed);
  * then H = 2h, the adhesion kernel factors and the capillary and viscous
  * time-step limits (spec microsph.md 3, 4; twin of
  * legacy_f/read_microsph_2D.f). */

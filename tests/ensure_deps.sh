@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs what the build needs on a Debian machine, or says how to.
-# Called by the Makefile before every build; silent when all is present.
+#   tests/ensure_deps.sh           install what is missing (make deps)
+#   tests/ensure_deps.sh --check   only print the missing packages, one
+#                                  line, nothing when all is present; the
+#                                  Makefile runs `make deps` only then
 set -u
 need=()
 have_cmd() { command -v "$1" >/dev/null 2>&1; }
@@ -18,6 +21,7 @@ if have_cmd dpkg-query; then
 fi
 
 [ ${#need[@]} -eq 0 ] && exit 0
+if [ "${1:-}" = --check ]; then echo "${need[*]}"; exit 0; fi
 cmd="apt-get install -y --no-install-recommends ${need[*]}"
 if [ "$(id -u)" -eq 0 ] && have_cmd apt-get; then
   echo "ensure_deps: installing ${need[*]}" >&2

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Differential test of the C list-directed reader (compat/list_directed.c)
+# Differential test of the C list-directed reader (compat/io/list_directed.c)
 # in the way tests/test_generator_deck_reader.sh tests the Fortran one:
 #  1. five reads (I / R,I / D,D / R,R,R / I,I,I) on tricky inputs, against
 #     gfortran's own list-directed READ (tests/gen/deck_native.f90): the
@@ -13,21 +13,14 @@
 # One PASS/FAIL line per part; the failing inputs are listed.
 set -u
 . "$(dirname "$0")/tools/common.sh"
-FC=${FC:-gfortran}
-CC=${CC:-gcc}
 B=$REPO/build/c-deck-test
 S=$REPO/legacy_f/gen
 mkdir -p "$B"
-$FC -O0 -o "$B/deck_native" "$REPO/tests/gen/deck_native.f90" &&
-$FC -O0 -o "$B/tok_native" "$REPO/tests/gen/tok_native.f90" &&
-(cd "$REPO" && $FC -O2 -ffp-contract=off -Wall -Wno-unused-dummy-argument \
-    -I legacy_f/gen -o "$B/deck_mine" tests/gen/deck_mine.f \
-    "$S/deck_read.f" "$S/deck_conv.f" "$S/deck_nextline.f" "$S/gen_fail.f" \
-    "$S/fmt_int.f" "$S/fmt_real.f" "$S/gen_init.f") &&
-$CC -std=c11 -O2 -Wall -Wextra -ffp-contract=off -fno-fast-math ${C_SAN_FLAGS:-} \
-    -I"$REPO/compat" -o "$B/deck_c" "$REPO/tests/gen/deck_c.c" \
-    "$REPO/compat/list_directed.c" "$REPO/compat/msph_error.c" -lm ||
-  { fail "c_deck_reader: cannot build the drivers"; exit 1; }
+# the drivers are built by make (tests/unit/unit.mk)
+U=$REPO/build/tests
+for p in ref/deck_native ref/tok_native ref/deck_mine deck_c; do
+  [ -x "$U/$p" ] || { fail "c_deck_reader: $p not built (run make unit-tests)"; exit 1; }
+done
 
 GOOD='0.3 2\n0.03,0.03\n1.0 2.0 3.0\n1,2,3\n'
 nnat=0; nmine=0; nbad=0
@@ -36,9 +29,9 @@ nnat=0; nmine=0; nbad=0
 one() {
   printf -- "$1" > "$B/in.txt"
   local a b m rc rcm k want nb ec em ok
-  { a=$("$B/deck_native" < "$B/in.txt"); } 2>/dev/null
-  b=$("$B/deck_c" "$B/in.txt" 2> "$B/err_c.txt"); rc=$?
-  m=$("$B/deck_mine" < "$B/in.txt" 2> "$B/err_m.txt"); rcm=$?
+  { a=$("$U/ref/deck_native" < "$B/in.txt"); } 2>/dev/null
+  b=$("$U/deck_c" "$B/in.txt" 2> "$B/err_c.txt"); rc=$?
+  m=$("$U/ref/deck_mine" < "$B/in.txt" 2> "$B/err_m.txt"); rcm=$?
   m=${m%%$'\n' *}   # the R lines (the stop notice starts with a blank line)
   m=${m%$'\n'}; [ "${m:0:1}" = R ] || m=""
   # 1. against gfortran's READ
@@ -167,8 +160,8 @@ fi
     }
   }'
 } > "$B/tokens.txt"
-"$B/tok_native" < "$B/tokens.txt" > "$B/tok_native.out"
-"$B/deck_c" -t < "$B/tokens.txt" > "$B/tok_c.out"
+"$U/ref/tok_native" < "$B/tokens.txt" > "$B/tok_native.out"
+"$U/deck_c" -t < "$B/tokens.txt" > "$B/tok_c.out"
 ntok=$(wc -l < "$B/tokens.txt")
 nd=$(paste -d'|' "$B/tokens.txt" "$B/tok_native.out" "$B/tok_c.out" | awk -F'|' '$2 != $3' | wc -l)
 if [ "$nd" -eq 0 ] && [ "$(wc -l < "$B/tok_c.out")" -eq "$ntok" ]; then

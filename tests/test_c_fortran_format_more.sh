@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The layouts added to compat/fortran_format for the C generator, against
+# The layouts added to compat/io/fortran_format for the C generator, against
 # gfortran itself: G15.7 of REAL(4) (fort_g15_7: values in the generator's
 # messages) on about 33000 values, and I6 / I12 (fort_iw: NORMALS.init,
 # precision_kind.2D) on about 2000 integers, overflow to asterisks
@@ -8,13 +8,11 @@ set -u
 . "$(dirname "$0")/tools/common.sh"
 B=$REPO/build/c-format-test
 mkdir -p "$B"
-${FC:-gfortran} -O0 -o "$B/ref" "$REPO/tests/unit/fortran_format_more_ref.f90" &&
-${CC:-gcc} -std=c11 -O2 -Wall -Wextra -ffp-contract=off -fno-fast-math \
-  -I"$REPO/compat" -o "$B/test" "$REPO/tests/unit/fortran_format_more_test.c" \
-  "$REPO/compat/fortran_format.c" -lm ||
-  { fail "c_fortran_format_more: cannot build"; exit 1; }
-"$B/ref" > "$B/ref.txt"
-"$B/test" < "$B/ref.txt" > "$B/c.txt"
+U=$REPO/build/tests   # the programs, built by make (tests/unit/unit.mk)
+[ -x "$U/ref/fortran_format_more_ref" ] && [ -x "$U/fortran_format_more_test" ] ||
+  { fail "c_fortran_format_more: not built (run make unit-tests)"; exit 1; }
+"$U/ref/fortran_format_more_ref" > "$B/ref.txt"
+"$U/fortran_format_more_test" < "$B/ref.txt" > "$B/c.txt"
 for k in f i; do
   n=$(grep -c "^$k " "$B/ref.txt")
   d=$(diff <(grep "^$k " "$B/ref.txt") <(grep "^$k " "$B/c.txt") | grep -c '^<')

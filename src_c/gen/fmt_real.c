@@ -1,6 +1,6 @@
 /* fmt_real.c -- a REAL(4) as left-adjusted text for messages
  * (legacy_f/gen/fmt_real.f: G15.7, adjustl, trimmed by the callers;
- * compat/fortran_format.h fort_g15_7). */
+ * compat/io/fortran_format.h fort_g15_7). */
 #include <string.h>
 
 #include "fortran_format.h"

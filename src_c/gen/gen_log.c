@@ -1,6 +1,6 @@
 /* gen_log.c -- the log lines of the generator: what legacy_f/gen writes
  * on standard output with write(6,'(A)') and write(6,*) (list-directed,
- * gfortran layout of spec file-formats.md 1.2, compat/fortran_format.h).
+ * gfortran layout of spec file-formats.md 1.2, compat/io/fortran_format.h).
  * No Fortran twin: these are the Fortran's WRITE statements.  Nothing is
  * written when the log is NULL. */
 #include <stdarg.h>

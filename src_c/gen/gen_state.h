@@ -12,7 +12,7 @@
  *     particle numbers, the neighbour links iprev/inext and the sort of
  *     check_position_2d keep their Fortran values;
  *   - the deck reader state (/deck_c/, /deck_d/, ...) is an ld_reader
- *     (compat/list_directed.h); its results are 0-based (rd.vi[0] is the
+ *     (compat/io/list_directed.h); its results are 0-based (rd.vi[0] is the
  *     Fortran dk_vi(1)); the Fortran's replay of the lines read while
  *     looking for the Micro-SPH block (/deck_s/, /deck_p/) is a copy of
  *     the reader taken before (msph_block.c);

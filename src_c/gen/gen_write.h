@@ -1,6 +1,6 @@
 /* gen_write.h -- the files written by the generator (spec file-formats.md
  * 2.1-2.9, docs/decks.md 4), in the gfortran layouts of
- * compat/fortran_format.h.  Called only once the whole deck is valid.
+ * compat/io/fortran_format.h.  Called only once the whole deck is valid.
  * Each returns MSPH_OK or MSPH_EIO with g->err naming the file. */
 #ifndef MSPH_GEN_WRITE_H
 #define MSPH_GEN_WRITE_H

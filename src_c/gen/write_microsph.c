@@ -2,7 +2,7 @@
  * (legacy_f/gen/write_MICROSPH.f; docs/microsph.md): the options for the
  * solver, one item per line, a keyword and its values, written as
  * gfortran's list-directed write(u,*) 'keyword', values does it (a
- * character item, then the numeric fields of compat/fortran_format.h).
+ * character item, then the numeric fields of compat/io/fortran_format.h).
  * viscosity and beta always hold N values: viscosity defaults to the
  * deck's viscosity value for every phase (one value = every phase), beta
  * to 0 (one value = the coloured phase only).  A circle region is written

@@ -1,6 +1,6 @@
 /* deck_c.c -- driver for tests/test_c_deck_reader.sh: the same five reads
  * as deck_native.f90 and deck_mine.f, done by the C reader
- * (compat/list_directed.c) on the file argv[1].  Results as deck_mine
+ * (compat/io/list_directed.c) on the file argv[1].  Results as deck_mine
  * prints them; an error is printed as legacy_f's generator prints it
  * ("SPHYSICSgen_2D: <stdin> line N: item: what"), exit status 1.
  * With -t: one value per input line is converted as I, R and D

@@ -11,19 +11,19 @@ cd "$REPO"
 A=$REPO/build/asan
 rm -rf "$A"; mkdir -p "$A/xz4" "$A/xz8"
 SAN="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
-CC="gcc -std=c11 -O1 -g -ffp-contract=off -Wall -Wextra $SAN -Icompat -Isrc_c -Isrc_c/gen"
+CC="gcc -std=c11 -O1 -g -ffp-contract=off -Wall -Wextra $SAN -Icompat/io -Isrc_c/state -Isrc_c -Isrc_c/gen"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
 FAILED=0
 kind_files=$(ls src_c/*.c | grep -v -E '/msph\.c$')
 for k in 4 8; do
-  for f in $kind_files compat/sph_state.c; do
+  for f in $kind_files src_c/state/sph_state.c; do
     $CC -DMSPH_XZ_KIND=$k -c "$f" -o "$A/xz$k/$(basename "$f" .c).o" || { echo "FAIL asan build $f"; exit 1; }
   done
 done
 ld -r -o "$A/xz8.tmp" "$A"/xz8/*.o
 nm -g --defined-only "$A/xz8.tmp" | awk 'NF==3 {s=$3; if (s ~ /_$/) print s, substr(s,1,length(s)-1) "_xz8_"; else print s, s "_xz8"}' > "$A/xz8.syms"
 objcopy --redefine-syms="$A/xz8.syms" "$A/xz8.tmp" "$A/xz8.o"
-$CC -o "$A/msph" src_c/msph.c src_c/gen/*.c $(ls compat/*.c | grep -v -E 'sph_state|common_state') "$A"/xz4/*.o "$A/xz8.o" -lm ||
+$CC -o "$A/msph" src_c/msph.c src_c/gen/*.c compat/io/*.c "$A"/xz4/*.o "$A/xz8.o" -lm ||
   { echo "FAIL asan link"; exit 1; }
 pass "sanitizer build of msph"
 ln -sf "$REPO/build/bin/SPHYSICSgen_2D" "$REPO/build/bin/SPHYSICS_2D" "$A/"

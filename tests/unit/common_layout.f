@@ -1,7 +1,7 @@
 c     common_layout.f -- Fortran side of tests/test_c_units.sh (COMMON
 c     layout): stores distinct values into members of every COMMON block
 c     of legacy_f/common.2D, then calls the C side (common_layout.c),
-c     which must find them through compat/common_2d.h and
+c     which must find them through compat/bind/common_2d.h and
 c     msph_common_state().
       program common_layout
       include 'common.2D'

@@ -1,6 +1,6 @@
 ! fortran_format_more_ref.f90 -- gfortran's own output for
 ! tests/test_c_fortran_format_more.sh (the layouts added to
-! compat/fortran_format for the C generator): G15.7 of REAL(4) values
+! compat/io/fortran_format for the C generator): G15.7 of REAL(4) values
 ! (pseudo-random bit patterns, every REAL(4) within 300 ulps of the
 ! powers of ten 10^-2 .. 10^8, edge values) and I6 / I12 of integers.
 program fortran_format_more_ref

@@ -1,7 +1,7 @@
 /* fortran_format_more_test.c -- the C side of
  * tests/test_c_fortran_format_more.sh: reads the lines of
  * fortran_format_more_ref (kind, value) and prints the same line from
- * compat/fortran_format (fort_g15_7, fort_iw). */
+ * compat/io/fortran_format (fort_g15_7, fort_iw). */
 #include "fortran_format.h"
 
 #include <inttypes.h>

@@ -1,6 +1,6 @@
 /* fortran_format_test.c -- the C side of tests/test_c_fortran_format.sh:
  * reads the lines of fortran_format_ref (kind, bits in hex, ...) and
- * prints the same line from compat/fortran_format, so that the two
+ * prints the same line from compat/io/fortran_format, so that the two
  * outputs can be compared byte for byte. */
 #include "fortran_format.h"
 

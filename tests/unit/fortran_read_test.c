@@ -1,6 +1,6 @@
 /* fortran_read_test.c -- the C side of the formatted-input test: reads
  * the lines of fortran_read_ref and prints them again from
- * compat/fortran_read (E16.8 into REAL*4 and REAL*8). */
+ * compat/io/fortran_read (E16.8 into REAL*4 and REAL*8). */
 #include <inttypes.h>
 #include <stdio.h>
 #include <string.h>

@@ -9,15 +9,15 @@ all: $(BIN)/msph-validate
 VAL_SRC := $(wildcard tests/validate/*.c)
 VAL_OBJ := $(VAL_SRC:tests/validate/%.c=$(BUILD)/validate/%.o)
 
-$(BUILD)/validate/%.o: tests/validate/%.c | deps
+$(BUILD)/validate/%.o: tests/validate/%.c | $(DEPS)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(CDEPFLAGS) $(CMP_CFLAGS) -DMSPH_XZ_KIND=4 -Icompare $(CINC) -c $< -o $@
+	$(CC) $(CFLAGS) $(CDEPFLAGS) $(CMP_CFLAGS) -DMSPH_XZ_KIND=4 -Itests/validate -Icompare $(PORT_INC) -c $< -o $@
 
 # the C solver's adhesion kernel (the ordinary code of its fat LTO object)
 # and msph-compare's readers of the legacy files
 $(BIN)/msph-validate: $(VAL_OBJ) $(BUILD)/src_c/xz4/adhesion_kernel.o \
                       $(BUILD)/compare/legacy_files.o $(BUILD)/compare/util.o \
-                      $(BUILD)/compat/fortran_format.o
+                      $(BUILD)/compat/io/fortran_format.o
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -fno-lto -o $@ $^ $(CMP_LIBS) -lm
 

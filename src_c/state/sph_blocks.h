@@ -1,7 +1,7 @@
 /* sph_blocks.h -- the scalar parts of the solver's shared state, one C
  * struct per COMMON block of legacy_f/common.2D, member for member in the
  * same order and with the same types and names, so that a struct can be
- * laid over its COMMON block (compat/common_2d.h) and the C modules read
+ * laid over its COMMON block (compat/bind/common_2d.h) and the C modules read
  * like their Fortran twins.  See legacy_f/common.2D for the meaning of
  * every member.  Kind-independent (no positions here). */
 #ifndef MSPH_SPH_BLOCKS_H

@@ -2,7 +2,7 @@
  *
  * One description serves both C programs:
  *  - in a hybrid build (make hybrid) the pointers point into legacy_f's
- *    COMMON blocks (compat/common_state.c), with the legacy capacities;
+ *    COMMON blocks (compat/bind/common_state.c), with the legacy capacities;
  *  - in msph the same pointers point to storage allocated from the input
  *    (sph_state_reserve), so there is no fixed particle or cell limit.
  * Arrays indexed by particle, boundary particle or cell use the Fortran

@@ -1,0 +1,24 @@
+# config.mk -- compilers and flags of every build (included by the
+# Makefile, compare/compare.mk, tests/validate/validate.mk and
+# tests/unit/unit.mk).  Override on the command line: make CC=clang.
+#
+# Fidelity: no -ffast-math and no FMA contraction anywhere in code that must
+# reproduce the legacy bits (spec algorithm.md 16 item 8).
+
+FC        := gfortran
+FFLAGS    := -O2 -g -ffp-contract=off -fno-fast-math -Wall \
+             -Wno-unused-dummy-argument -Wno-conversion
+CC        := gcc
+CFLAGS    := -std=c11 -O2 -g -Wall -Wextra -ffp-contract=off -fno-fast-math
+CDEPFLAGS  = -MMD -MP
+# the solver modules carry link-time optimisation information as well as
+# ordinary code (fat LTO objects): see "C port" in the Makefile
+LTOFLAGS  := -flto=auto -ffat-lto-objects
+# the unit tests (tests/unit/unit.mk): warnings are errors there
+UNIT_CFLAGS = $(CFLAGS) -Werror
+OBJCOPY   := objcopy
+LD        := ld
+# Debian development packages the C code links (pkg-config names)
+PKGS      := gsl hdf5
+PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
+PKG_LIBS   = $(shell pkg-config --libs $(PKGS) 2>/dev/null)
