@@ -10,6 +10,8 @@
 void celij_bc_dalrymple_2d(struct sph_state *s, int j1, int j2, int kind_p1,
                            int ini_kind_p2, int lx2)
 {
-    visit_neighbour_cells(s, j1, j2, kind_p1, ini_kind_p2, lx2,
+    struct sph_visit_acc acc = pair_visit_start();
+    visit_neighbour_cells(s, &acc, j1, j2, kind_p1, ini_kind_p2, lx2,
                           pair_dalrymple_2d);
+    pair_visit_end(s, &acc);
 }

@@ -1,27 +1,49 @@
 /* cell_visit.h -- the two ways of visiting the pairs of the cell lists
  * (spec algorithm.md 5.2 items 5-6, 17.5 steps 1-2, 17.9), written once
  * and shared by every pair loop: the force evaluation with either
- * boundary treatment and the two density filters.  The interaction is a
- * pair function (pair_dalrymple_2d, pair_monaghan_2d, pair_shepard_2d,
- * ...); these helpers and the pair functions are always inlined (a GCC
- * attribute), so that each neighbour-cell / same-cell module compiles to one
- * loop with the interaction in it: the hot path of the solver, where a call
- * per pair would cost more than the port gains over legacy_f. */
-#ifndef CELL_VISIT_H
-#define CELL_VISIT_H
+ * boundary treatment, the two density filters and the Micro-SPH passes.
+ * The interaction is a pair function (pair_dalrymple_2d, pair_monaghan_2d,
+ * pair_shepard_2d, pair_colour_2d, ...); these helpers and the pair
+ * functions are always inlined (a GCC attribute), so that each
+ * neighbour-cell / same-cell module compiles to one loop with the
+ * interaction in it: the hot path of the solver, where a call per pair
+ * would cost more than the port gains over legacy_f.
+ *
+ * The legacy routines these helpers stand for (their C twins, where
+ * lower-casing the legacy name finds no file of its own; docs/porting.md):
+ *   visit_neighbour_cells  the loops of celij_BC_Dalrymple_2D,
+ *                          celij_BC_Monaghan_2D, pre_celij_Shepard_2D,
+ *                          pre_celij_MLS_2D and msph_celij_2D
+ *   visit_same_cell        the loops of self_BC_Dalrymple_2D,
+ *                          self_BC_Monaghan_2D, pre_self_Shepard_2D,
+ *                          pre_self_MLS_2D and msph_self_2D
+ * msph_pair_2D, legacy_f's dispatch of a Micro-SPH pass to its pair
+ * routine, has no C twin: each C module (color_cal_celij, ...) passes its
+ * pair function to the visit directly. */
+#ifndef MSPH_CELL_VISIT_H
+#define MSPH_CELL_VISIT_H
 
 #include "periodicitycorrection_2d.h"
 #include "sph_state.h"
 
-typedef void (*sph_pair_fn)(struct sph_state *s, int i, int j, xz_t drx,
-                            xz_t drz, float rr2);
+/* what the pairs of one visit accumulate that is not per particle: the
+ * running maximum of the viscous time-step monitor (pair_prepare.h).  It
+ * belongs to the visit, not to the shared state; the force visits combine
+ * it with the run's once, at the end (pair_visit_end). */
+struct sph_visit_acc {
+    float visc_dt;
+};
+
+typedef void (*sph_pair_fn)(struct sph_state *s, struct sph_visit_acc *acc,
+                            int i, int j, xz_t drx, xz_t drz, float rr2);
 
 /* neighbour-cell visit: every particle of kind kind_p1 in cell j1 against
  * every particle of kinds ini_kind_p2..2 in cell j2, in list order; the
  * x-periodic correction uses the column flag lx2 */
 static inline __attribute__((always_inline)) void
-visit_neighbour_cells(struct sph_state *s, int j1, int j2, int kind_p1,
-                      int ini_kind_p2, int lx2, sph_pair_fn pair)
+visit_neighbour_cells(struct sph_state *s, struct sph_visit_acc *acc, int j1,
+                      int j2, int kind_p1, int ini_kind_p2, int lx2,
+                      sph_pair_fn pair)
 {
     int periodic = s->ii->i_periodicOBs[0] == 1;
     float fourh2 = s->cr->fourh2;
@@ -42,7 +64,7 @@ visit_neighbour_cells(struct sph_state *s, int j1, int j2, int kind_p1,
                     periodicitycorrection_2d(s, i, j, &drx, lx2);
                 float rr2 = (float)(drx * drx + drz * drz);
                 if (rr2 < fourh2 && rr2 > 1.e-18f)
-                    pair(s, i, j, drx, drz, rr2);
+                    pair(s, acc, i, j, drx, drz, rr2);
             }
         }
     }
@@ -52,7 +74,8 @@ visit_neighbour_cells(struct sph_state *s, int j1, int j2, int kind_p1,
  * kind_p1 = 2 every fluid pair with j after i in the list; no periodic
  * correction */
 static inline __attribute__((always_inline)) void
-visit_same_cell(struct sph_state *s, int j1, int kind_p1, sph_pair_fn pair)
+visit_same_cell(struct sph_state *s, struct sph_visit_acc *acc, int j1,
+                int kind_p1, sph_pair_fn pair)
 {
     float fourh2 = s->cr->fourh2;
     const int *list1 = sph_cell_list(s, j1, kind_p1);
@@ -67,9 +90,9 @@ visit_same_cell(struct sph_state *s, int j1, int kind_p1, sph_pair_fn pair)
             xz_t drz = s->zp[i] - s->zp[j];
             float rr2 = (float)(drx * drx + drz * drz);
             if (rr2 < fourh2 && rr2 > 1.e-18f)
-                pair(s, i, j, drx, drz, rr2);
+                pair(s, acc, i, j, drx, drz, rr2);
         }
     }
 }
 
-#endif
+#endif /* MSPH_CELL_VISIT_H */

@@ -4,10 +4,12 @@
 #include "coh_cal_celij.h"
 
 #include "cell_visit.h"
-#include "pair_msph.h"
+#include "pair_coh_2d.h"
 
 void coh_cal_celij(struct sph_state *s, int j1, int j2, int kind_p1,
                    int ini_kind_p2, int lx2)
 {
-    visit_neighbour_cells(s, j1, j2, kind_p1, ini_kind_p2, lx2, pair_coh);
+    struct sph_visit_acc acc = {0}; /* (no monitor in this pass) */
+    visit_neighbour_cells(s, &acc, j1, j2, kind_p1, ini_kind_p2, lx2,
+                          pair_coh_2d);
 }

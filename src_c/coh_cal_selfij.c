@@ -4,9 +4,10 @@
 #include "coh_cal_selfij.h"
 
 #include "cell_visit.h"
-#include "pair_msph.h"
+#include "pair_coh_2d.h"
 
 void coh_cal_selfij(struct sph_state *s, int j1, int kind_p1)
 {
-    visit_same_cell(s, j1, kind_p1, pair_coh);
+    struct sph_visit_acc acc = {0}; /* (no monitor in this pass) */
+    visit_same_cell(s, &acc, j1, kind_p1, pair_coh_2d);
 }

@@ -4,9 +4,10 @@
 #include "color_cal_selfij.h"
 
 #include "cell_visit.h"
-#include "pair_msph.h"
+#include "pair_colour_2d.h"
 
 void color_cal_selfij(struct sph_state *s, int j1)
 {
-    visit_same_cell(s, j1, 2, pair_colour);
+    struct sph_visit_acc acc = {0}; /* (no monitor in this pass) */
+    visit_same_cell(s, &acc, j1, 2, pair_colour_2d);
 }

@@ -7,21 +7,20 @@
 #define PAIR_DALRYMPLE_2D_H
 
 #include "pair_prepare.h"
-#include "pair_viscosity_2d.h"
 #include "viscosity_2d.h"
 
 static inline __attribute__((always_inline)) void
-pair_dalrymple_2d(struct sph_state *s, int i, int j, xz_t drx, xz_t drz,
-                  float rr2)
+pair_dalrymple_2d(struct sph_state *s, struct sph_visit_acc *acc, int i, int j,
+                  xz_t drx, xz_t drz, float rr2)
 {
     struct sph_pair q;
     float pmp = pair_prepare(s, &q, i, j, drx, drz, rr2);
+    pair_monitor(acc, &q);
     pair_pressure(s, &q, pmp);
     if (s->ii->i_viscos == 3)
         pair_gradients(s, &q);
     float termi, termj;
-    if (s->mi->i_visc_phases == 1)
-        pair_viscosity_2d(s, i, j);
+    q.visc = pair_visc(s, i, j);
     viscosity_2d(s, &q, &termi, &termj);
     pair_energy(s, &q, pmp, termi, termj);
     pair_continuity(s, &q);

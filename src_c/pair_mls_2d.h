@@ -6,11 +6,14 @@
 #ifndef PAIR_MLS_2D_H
 #define PAIR_MLS_2D_H
 
+#include "cell_visit.h"
 #include "kernel_2d.h"
 
-static inline void pair_mls_moments_2d(struct sph_state *s, int i, int j,
+static inline void pair_mls_moments_2d(struct sph_state *s,
+                                       struct sph_visit_acc *acc, int i, int j,
                                        xz_t drx, xz_t drz, float rr2)
 {
+    (void)acc;
     float frx, frz, wab;
     kernel_2d(s, drx, drz, rr2, &frx, &frz, &wab);
     float *ai = &s->A_MLS[6 * i], *aj = &s->A_MLS[6 * j];
@@ -29,9 +32,11 @@ static inline void pair_mls_moments_2d(struct sph_state *s, int i, int j,
     aj[5] = (float)(aj[5] + drz * drz * wab * vi);
 }
 
-static inline void pair_mls_density_2d(struct sph_state *s, int i, int j,
+static inline void pair_mls_density_2d(struct sph_state *s,
+                                       struct sph_visit_acc *acc, int i, int j,
                                        xz_t drx, xz_t drz, float rr2)
 {
+    (void)acc;
     float frx, frz, wab;
     kernel_2d(s, drx, drz, rr2, &frx, &frz, &wab);
     float wi = (float)((s->beta0_MLS[i] + s->beta1x_MLS[i] * drx +

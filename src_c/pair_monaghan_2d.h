@@ -9,7 +9,6 @@
 
 #include "monaghanbc_2d.h"
 #include "pair_prepare.h"
-#include "pair_viscosity_2d.h"
 #include "viscosity_2d.h"
 
 /* wall friction factor (V_f nu_w) (r.grad W)/(r^2 + eta^2) of fluid f */
@@ -22,20 +21,20 @@ static inline float pair_wall_friction(const struct sph_state *s,
 }
 
 static inline __attribute__((always_inline)) void
-pair_monaghan_2d(struct sph_state *s, int i, int j, xz_t drx, xz_t drz,
-                 float rr2)
+pair_monaghan_2d(struct sph_state *s, struct sph_visit_acc *acc, int i, int j,
+                 xz_t drx, xz_t drz, float rr2)
 {
     struct sph_pair q;
     int nb = s->ii->nb;
     float pmp = pair_prepare(s, &q, i, j, drx, drz, rr2);
+    pair_monitor(acc, &q);
     float fxbp, fzbp, tau_w;
     if (i > nb && j > nb) {
         pair_pressure(s, &q, pmp);
         if (s->ii->i_viscos == 3)
             pair_gradients(s, &q);
         float termi, termj;
-        if (s->mi->i_visc_phases == 1)
-            pair_viscosity_2d(s, i, j);
+        q.visc = pair_visc(s, i, j);
         viscosity_2d(s, &q, &termi, &termj);
         pair_continuity(s, &q);
         pair_energy(s, &q, pmp, termi, termj);

@@ -1,14 +1,18 @@
 /* pair_prepare.h -- the part of a pair visit common to both boundary
  * treatments (spec algorithm.md 17.5 steps 3-8): velocity difference,
- * kernel, mean density, sound speed, v.r, the viscous time-step monitor and
- * the pressure term P with the tensile correction.  Used by the inline
- * pair functions pair_dalrymple_2d and pair_monaghan_2d. */
-#ifndef PAIR_PREPARE_H
-#define PAIR_PREPARE_H
+ * kernel, mean density, sound speed, v.r, the pair's term of the viscous
+ * time-step monitor and the pressure term P with the tensile correction;
+ * the pair's viscosity; the monitor's running maximum over a visit.  Used
+ * by the inline pair functions pair_dalrymple_2d and pair_monaghan_2d and
+ * their visits (celij_bc_*, self_bc_*). */
+#ifndef MSPH_PAIR_PREPARE_H
+#define MSPH_PAIR_PREPARE_H
 
 #include <math.h>
 
+#include "cell_visit.h"
 #include "kernel_2d.h"
+#include "pair_viscosity_2d.h"
 #include "sph_pair.h"
 #include "sph_state.h"
 
@@ -29,8 +33,7 @@ pair_prepare(struct sph_state *s, struct sph_pair *q, int i, int j, xz_t drx,
     q->robar = 2.0f / (s->rhop[i] + s->rhop[j]);
     q->cbar = 0.5f * (s->cs[i] + s->cs[j]);
     q->dot = (float)(drx * q->dux + drz * q->dwz);
-    float vm = q->dot / (rr2 + s->cr->eta2);
-    s->sr->visc_dt = vm > s->sr->visc_dt ? vm : s->sr->visc_dt;
+    q->visc_dt = q->dot / (rr2 + s->cr->eta2);
 
     float pmp = s->pr[i] + s->pr[j];
     if (s->ci->i_tensile == 1) {
@@ -42,6 +45,41 @@ pair_prepare(struct sph_state *s, struct sph_pair *q, int i, int j, xz_t drx,
         pmp = pmp + (ri + rj) * fw;
     }
     return pmp;
+}
+
+/* the pair's viscosity coefficient: the run's (visc_pair, set at
+ * start-up: viscos_val, or the phases' common value), or the pair's when
+ * the Micro-SPH phases' differ (spec microsph.md 1) */
+static inline float pair_visc(const struct sph_state *s, int i, int j)
+{
+    return s->mi->i_visc_phases == 1 ? pair_viscosity_2d(s, i, j)
+                                     : s->mr->visc_pair;
+}
+
+/* the running maximum of the viscous monitor over the pairs of a visit,
+ * as legacy_f's visc_dt = max(dot/(rr2 + eta2), visc_dt) takes it */
+static inline void pair_monitor(struct sph_visit_acc *acc,
+                                const struct sph_pair *q)
+{
+    acc->visc_dt = q->visc_dt > acc->visc_dt ? q->visc_dt : acc->visc_dt;
+}
+
+/* a force visit: its pairs (visit: visit_neighbour_cells or
+ * visit_same_cell, run by the caller) accumulate in acc, which starts
+ * below every value and is combined with the run's monitor once, at the
+ * end; a maximum does not depend on the order, so the bits are those of
+ * the pair-by-pair update */
+static inline struct sph_visit_acc pair_visit_start(void)
+{
+    struct sph_visit_acc acc = {.visc_dt = -INFINITY};
+    return acc;
+}
+
+static inline void pair_visit_end(struct sph_state *s,
+                                  const struct sph_visit_acc *acc)
+{
+    s->sr->visc_dt =
+        acc->visc_dt > s->sr->visc_dt ? acc->visc_dt : s->sr->visc_dt;
 }
 
 /* the velocity-gradient sums of the pair (algorithm.md 5.8, 17.6); only
@@ -119,4 +157,4 @@ static inline void pair_vorticity(struct sph_state *s, const struct sph_pair *q)
     s->vort_b[j] = s->vort_b[j] + q->dux * q->frz * vkj;
 }
 
-#endif
+#endif /* MSPH_PAIR_PREPARE_H */

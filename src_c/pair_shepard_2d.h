@@ -3,11 +3,14 @@
 #ifndef PAIR_SHEPARD_2D_H
 #define PAIR_SHEPARD_2D_H
 
+#include "cell_visit.h"
 #include "kernel_2d.h"
 
-static inline void pair_shepard_2d(struct sph_state *s, int i, int j, xz_t drx,
-                                   xz_t drz, float rr2)
+static inline void pair_shepard_2d(struct sph_state *s,
+                                   struct sph_visit_acc *acc, int i, int j,
+                                   xz_t drx, xz_t drz, float rr2)
 {
+    (void)acc;
     float frx, frz, wab;
     kernel_2d(s, drx, drz, rr2, &frx, &frz, &wab);
     s->sum_wab[i] = s->sum_wab[i] + wab * s->pVol[j];

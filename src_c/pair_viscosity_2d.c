@@ -2,14 +2,14 @@
  * microsph.md 1; twin of legacy_f/pair_viscosity_2D.f). */
 #include "pair_viscosity_2d.h"
 
-void pair_viscosity_2d(struct sph_state *s, int i, int j)
+float pair_viscosity_2d(const struct sph_state *s, int i, int j)
 {
     int nb = s->ii->nb;
     const float *v = s->mr->visc_phase;
     if (i > nb && j > nb)
-        s->mr->visc_pair = 0.5f * (v[s->iphase[i] - 1] + v[s->iphase[j] - 1]);
+        return 0.5f * (v[s->iphase[i] - 1] + v[s->iphase[j] - 1]);
     else if (i > nb)
-        s->mr->visc_pair = v[s->iphase[i] - 1];
+        return v[s->iphase[i] - 1];
     else
-        s->mr->visc_pair = v[s->iphase[j] - 1];
+        return v[s->iphase[j] - 1];
 }

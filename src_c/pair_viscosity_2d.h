@@ -6,8 +6,10 @@
 
 #include "sph_state.h"
 
-/* sets s->mr->visc_pair: the mean of the two phases' values for a fluid
- * pair, the fluid particle's value for a fluid-boundary pair */
-void pair_viscosity_2d(struct sph_state *s, int i, int j);
+/* the viscosity of the pair (i, j): the mean of the two phases' values
+ * for a fluid pair, the fluid particle's value for a fluid-boundary pair.
+ * legacy_f's twin stores it in COMMON visc_pair; the C twin returns it
+ * (the binding stores it for Fortran callers). */
+float pair_viscosity_2d(const struct sph_state *s, int i, int j);
 
 #endif

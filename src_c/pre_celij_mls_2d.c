@@ -7,8 +7,9 @@
 
 void pre_celij_mls_2d(struct sph_state *s, int ipass, int j1, int j2, int lx2)
 {
+    struct sph_visit_acc acc = {0}; /* (no monitor in this pass) */
     if (ipass == 1)
-        visit_neighbour_cells(s, j1, j2, 2, 2, lx2, pair_mls_moments_2d);
+        visit_neighbour_cells(s, &acc, j1, j2, 2, 2, lx2, pair_mls_moments_2d);
     else
-        visit_neighbour_cells(s, j1, j2, 2, 2, lx2, pair_mls_density_2d);
+        visit_neighbour_cells(s, &acc, j1, j2, 2, 2, lx2, pair_mls_density_2d);
 }

@@ -8,5 +8,6 @@
 
 void pre_celij_shepard_2d(struct sph_state *s, int j1, int j2, int lx2)
 {
-    visit_neighbour_cells(s, j1, j2, 2, 2, lx2, pair_shepard_2d);
+    struct sph_visit_acc acc = {0}; /* (no monitor in this pass) */
+    visit_neighbour_cells(s, &acc, j1, j2, 2, 2, lx2, pair_shepard_2d);
 }

@@ -7,8 +7,9 @@
 
 void pre_self_mls_2d(struct sph_state *s, int ipass, int j1)
 {
+    struct sph_visit_acc acc = {0}; /* (no monitor in this pass) */
     if (ipass == 1)
-        visit_same_cell(s, j1, 2, pair_mls_moments_2d);
+        visit_same_cell(s, &acc, j1, 2, pair_mls_moments_2d);
     else
-        visit_same_cell(s, j1, 2, pair_mls_density_2d);
+        visit_same_cell(s, &acc, j1, 2, pair_mls_density_2d);
 }

@@ -7,5 +7,6 @@
 
 void pre_self_shepard_2d(struct sph_state *s, int j1)
 {
-    visit_same_cell(s, j1, 2, pair_shepard_2d);
+    struct sph_visit_acc acc = {0}; /* (no monitor in this pass) */
+    visit_same_cell(s, &acc, j1, 2, pair_shepard_2d);
 }

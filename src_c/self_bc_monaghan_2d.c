@@ -10,5 +10,7 @@ void self_bc_monaghan_2d(struct sph_state *s, int j1, int kind_p1,
                          int ini_kind_p2)
 {
     (void)ini_kind_p2; /* the partner of a same-cell visit is fluid */
-    visit_same_cell(s, j1, kind_p1, pair_monaghan_2d);
+    struct sph_visit_acc acc = pair_visit_start();
+    visit_same_cell(s, &acc, j1, kind_p1, pair_monaghan_2d);
+    pair_visit_end(s, &acc);
 }

@@ -1,4 +1,4 @@
-/* viscosity_artificial_2d.c -- artificial viscosity, alpha = viscos_val
+/* viscosity_artificial_2d.c -- artificial viscosity, alpha = q->visc
  * (spec algorithm.md 5.5, 17.7; twin of
  * legacy_f/viscosity_artificial_2D.f). */
 #include "viscosity_artificial_2d.h"
@@ -10,7 +10,7 @@ void viscosity_artificial_2d(struct sph_state *s, const struct sph_pair *q,
     float pi_visc;
     if (q->dot <= 0.0f) {
         float amubar = s->ir->h * q->dot / (q->rr2 + s->cr->eta2);
-        pi_visc = -(s->mr->visc_pair * q->cbar * amubar / q->rhobar);
+        pi_visc = -(q->visc * q->cbar * amubar / q->rhobar);
     } else {
         pi_visc = 0.0f;
     }

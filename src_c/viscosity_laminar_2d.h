@@ -15,7 +15,7 @@ static inline float viscosity_laminar_factor(const struct sph_state *s,
                                              const struct sph_pair *q)
 {
     return (
-        float)(2.0f * s->mr->visc_pair * q->robar *
+        float)(2.0f * q->visc * q->robar *
                ((q->drx * q->frx + q->drz * q->frz) / (q->rr2 + s->cr->eta2)));
 }
 

@@ -7,6 +7,9 @@
 #    ~8000 values;
 #  - the neighbour search (cell_pairs_2d and its helpers) against an
 #    all-pairs search, on disordered particles of four short decks;
+#  - the pair functions against themselves: (i, j) and (j, i) give the
+#    same bits, fluid pairs equal and opposite accelerations, and no pair
+#    writes the shared scalars (tests/unit/test_pair_symmetry.c);
 #  - compat/bind/common_2d.h against the COMMON blocks of
 #    legacy_f/common.2D.
 # Everything for both XZ kinds where the code depends on it.  The programs
@@ -58,6 +61,16 @@ for k in 4 8; do
   for d in s10 s11; do
     "$REPO/tests/tools/run_case.sh" inputs/short/${d}_*.txt "$w/mp" > /dev/null 2>&1 || { fail "run of $d"; continue; }
     (cd "$w/mp" && "$U/xz$k/test_msph_allpairs") | sed "s/^\(PASS\|FAIL\) /\1 xz$k $d /"
+  done
+done
+
+# the pair functions: (i, j) and (j, i) alike, equal and opposite, nothing
+# in the shared state (tests/unit/test_pair_symmetry.c)
+for k in 4 8; do
+  built xz$k/test_pair_symmetry || continue
+  for d in s01 s02 s03 s04 s08 s10 s11; do
+    "$REPO/tests/tools/run_case.sh" inputs/short/${d}_*.txt "$w/ps" > /dev/null 2>&1 || { fail "run of $d"; continue; }
+    (cd "$w/ps" && "$U/xz$k/test_pair_symmetry") | sed "s/^\(PASS\|FAIL\) /\1 xz$k $d /"
   done
 done
 

@@ -29,10 +29,11 @@ static int npairs, cap;
 static int *pi_, *pj_;
 static float *pr2;
 
-static void record(struct sph_state *s, int i, int j, xz_t drx, xz_t drz,
-                   float rr2)
+static void record(struct sph_state *s, struct sph_visit_acc *acc, int i, int j,
+                   xz_t drx, xz_t drz, float rr2)
 {
     (void)s;
+    (void)acc;
     (void)drx;
     (void)drz;
     if (npairs == cap) {
@@ -52,7 +53,8 @@ void celij_2d(struct sph_state *s, int iwhat, int j1, int j2, int kind_p1,
               int ini_kind_p2, int lx2)
 {
     (void)iwhat;
-    visit_neighbour_cells(s, j1, j2, kind_p1, ini_kind_p2, lx2, record);
+    struct sph_visit_acc acc = {0};
+    visit_neighbour_cells(s, &acc, j1, j2, kind_p1, ini_kind_p2, lx2, record);
 }
 
 void self_2d(struct sph_state *s, int iwhat, int j1, int kind_p1,
@@ -60,7 +62,8 @@ void self_2d(struct sph_state *s, int iwhat, int j1, int kind_p1,
 {
     (void)iwhat;
     (void)ini_kind_p2;
-    visit_same_cell(s, j1, kind_p1, record);
+    struct sph_visit_acc acc = {0};
+    visit_same_cell(s, &acc, j1, kind_p1, record);
 }
 
 static int cmp_pair(const void *a, const void *b)

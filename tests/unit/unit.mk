@@ -7,7 +7,7 @@
 # run what is built here (build/tests/).
 UT      := $(BUILD)/tests
 UT_KIND := $(foreach k,4 8,$(UT)/xz$(k)/test_kernels_eos $(UT)/xz$(k)/test_allpairs \
-             $(UT)/xz$(k)/test_msph_allpairs $(UT)/xz$(k)/common_layout)
+             $(UT)/xz$(k)/test_msph_allpairs $(UT)/xz$(k)/test_pair_symmetry $(UT)/xz$(k)/common_layout)
 UT_IO   := $(UT)/fortran_format_test $(UT)/fortran_read_test $(UT)/fortran_format_more_test \
            $(UT)/deck_c
 UT_REF  := $(UT)/ref/fortran_format_ref $(UT)/ref/fortran_read_ref $(UT)/ref/fortran_format_more_ref \

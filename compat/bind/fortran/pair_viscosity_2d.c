@@ -11,13 +11,18 @@
 
 void FORTRAN_NAME(pair_viscosity_2d)(int *i, int *j);
 
+/* the Fortran routine leaves the value in COMMON visc_pair, where its
+ * Fortran callers read it; the C twin returns it */
 __attribute__((weak)) void FORTRAN_NAME(pair_viscosity_2d)(int *i, int *j)
 {
-    pair_viscosity_2d(msph_common_state(), *i, *j);
+    struct sph_state *s = msph_common_state();
+    s->mr->visc_pair = pair_viscosity_2d(s, *i, *j);
 }
 
-__attribute__((weak)) void pair_viscosity_2d(struct sph_state *s, int i, int j)
+__attribute__((weak)) float pair_viscosity_2d(const struct sph_state *s,
+                                              int i, int j)
 {
     (void)s;
     FORTRAN_NAME(pair_viscosity_2d)(&i, &j);
+    return msph_common_state()->mr->visc_pair;
 }

@@ -3,10 +3,15 @@
  * dot, rhobar, robar, cbar, termi, termj, by reference) and the C twins'
  * struct sph_pair, converted both ways for the interop files
  * viscosity_2d.c, viscosity_artificial_2d.c, viscosity_laminar_2d.c and
- * viscosity_laminar_sps_2d.c. */
+ * viscosity_laminar_sps_2d.c.  The pair's viscosity, which the C twins
+ * find in the pair (q->visc), is COMMON visc_pair for the Fortran ones:
+ * it is taken from there for a Fortran caller and put there before a
+ * Fortran routine is called (the bindings' job, as LAPACKE's work layer
+ * fills in what the legacy interface expects). */
 #ifndef MSPH_VISCOSITY_ARGS_H
 #define MSPH_VISCOSITY_ARGS_H
 
+#include "common_state.h"
 #include "sph_pair.h"
 
 /* a viscosity routine as Fortran sees it */
@@ -35,7 +40,8 @@ viscosity_pair(const int *i, const int *j, const xz_t *drx, const xz_t *drz,
                          .rhobar = *rhobar,
                          .robar = *robar,
                          .cbar = *cbar,
-                         .dot = *dot};
+                         .dot = *dot,
+                         .visc = msph_common_state()->mr->visc_pair};
     return q;
 }
 
@@ -49,6 +55,7 @@ static inline void viscosity_call_fortran(fortran_viscosity_fn f,
     float rr2 = q->rr2, dux = q->dux, dwz = q->dwz, frx = q->frx;
     float frz = q->frz, dot = q->dot, rhobar = q->rhobar, robar = q->robar;
     float cbar = q->cbar;
+    msph_common_state()->mr->visc_pair = q->visc;
     f(&i, &j, &drx, &drz, &rr2, &dux, &dwz, &frx, &frz, &dot, &rhobar, &robar,
       &cbar, termi, termj);
 }
