@@ -184,8 +184,18 @@ hy_obj      = $(call hy_fortran,$(1)) $(PORTED:%=$(BUILD)/src_c/xz$(1)/%.o) \
 HYBRID_NAME ?= SPHYSICS_2D_hybrid
 HY_DIR      = $(BUILD)/hybrid/$(HYBRID_NAME)
 
+# header twins: legacy_f routines whose C twin is an inline function in
+# src_c/<name>.h (no .c): ported together with the modules that call them;
+# src_c/twins.tsv: the few whose twin has another name
+LF_LOWER     := $(foreach p,$(LF_PAIRS),$(lastword $(subst :, ,$(p))))
+HEADER_TWINS := $(sort $(filter-out $(SC_NAMES),$(foreach m,$(LF_LOWER),$(if $(wildcard src_c/$(m).h),$(m)))))
+
+# make list-modules: every legacy_f routine's C twin (the module names alone,
+# as make hybrid takes them: make -s print-MODULES)
 list-modules:
-	@echo $(MODULES)
+	@echo "modules (src_c/<name>.c, swappable in make hybrid): $(MODULES)"
+	@echo "header twins (src_c/<name>.h, inline, ported with their callers): $(HEADER_TWINS)"
+	@awk -F'\t' '!/^#/ && NF >= 3 {printf "%s %s -> %s (%s)", (n++ ? ";" : "twins of another name (src_c/twins.tsv):"), $$1, $$2, $$3} END {print ""}' src_c/twins.tsv
 
 # every object a hybrid can need, so that hybrids only link
 hybrid-objects: $(BUILD)/legacy_f/launcher.o $(LF4_OBJ) $(LF8_OBJ) $(call sc_obj,4) $(call sc_obj,8) \

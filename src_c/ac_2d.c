@@ -5,6 +5,7 @@
 
 #include "ac_prepare_2d.h"
 #include "cell_pairs_2d.h"
+#include "sph_pass.h"
 
 void ac_2d(struct sph_state *s)
 {
@@ -24,7 +25,7 @@ void ac_2d(struct sph_state *s)
         }
     }
 
-    cell_pairs_2d(s, 1);
+    cell_pairs_2d(s, SPH_PASS_FORCES);
 
     float eps = s->ir->eps;
     for (int i = nstart; i <= np; i++) {

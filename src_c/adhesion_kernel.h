@@ -1,8 +1,8 @@
 /* adhesion_kernel.h -- the adhesion kernel A(r), support H = 2h, model 1
  * (thesis Eq. 21) or 2 (Eq. 23) as spec microsph.md 3 writes them (twin
  * of legacy_f/adhesion_kernel.f). */
-#ifndef ADHESION_KERNEL_H
-#define ADHESION_KERNEL_H
+#ifndef MSPH_ADHESION_KERNEL_H
+#define MSPH_ADHESION_KERNEL_H
 
 #include <math.h>
 
@@ -22,4 +22,4 @@ static inline void adhesion_kernel_constants(struct sph_msph_r *mr, float h)
     mr->adh_c2 = (32.0f / pi_s) / (mr->h_adh * mr->h_adh * mr->h_adh);
 }
 
-#endif
+#endif /* MSPH_ADHESION_KERNEL_H */

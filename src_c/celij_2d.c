@@ -2,6 +2,8 @@
  * legacy_f/celij_2D.f). */
 #include "celij_2d.h"
 
+#include "sph_pass.h"
+
 #include "celij_bc_dalrymple_2d.h"
 #include "celij_bc_monaghan_2d.h"
 #include "coh_cal_celij.h"
@@ -14,22 +16,22 @@
 void celij_2d(struct sph_state *s, int iwhat, int j1, int j2, int kind_p1,
               int ini_kind_p2, int lx2)
 {
-    if (iwhat == 1) {
+    if (iwhat == SPH_PASS_FORCES) {
         if (s->ii->IBC == 1)
             celij_bc_monaghan_2d(s, j1, j2, kind_p1, ini_kind_p2, lx2);
         else
             celij_bc_dalrymple_2d(s, j1, j2, kind_p1, ini_kind_p2, lx2);
-    } else if (iwhat == 2) {
+    } else if (iwhat == SPH_PASS_SHEPARD) {
         pre_celij_shepard_2d(s, j1, j2, lx2);
-    } else if (iwhat <= 4) {
-        pre_celij_mls_2d(s, iwhat - 2, j1, j2, lx2);
-    } else if (iwhat == 5) {
+    } else if (iwhat <= SPH_PASS_MLS_DENSITY) {
+        pre_celij_mls_2d(s, sph_pass_mls_step(iwhat), j1, j2, lx2);
+    } else if (iwhat == SPH_PASS_COLOUR) {
         color_cal_celij(s, j1, j2, lx2);
-    } else if (iwhat == 6) {
+    } else if (iwhat == SPH_PASS_NORMAL) {
         norm_cal_celij(s, j1, j2, lx2);
-    } else if (iwhat == 7) {
+    } else if (iwhat == SPH_PASS_CURVATURE) {
         div_cal_celij(s, j1, j2, lx2);
-    } else {
+    } else { /* SPH_PASS_ADHESION */
         coh_cal_celij(s, j1, j2, kind_p1, ini_kind_p2, lx2);
     }
 }

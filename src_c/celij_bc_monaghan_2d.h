@@ -1,8 +1,8 @@
 /* celij_bc_monaghan_2d.h -- neighbour-cell visit (j1, j2) of the force
  * evaluation with repulsive (Monaghan) boundaries (twin of
  * legacy_f/celij_BC_Monaghan_2D.f; spec algorithm.md 5.2 items 5-6, 12). */
-#ifndef CELIJ_BC_MONAGHAN_2D_H
-#define CELIJ_BC_MONAGHAN_2D_H
+#ifndef MSPH_CELIJ_BC_MONAGHAN_2D_H
+#define MSPH_CELIJ_BC_MONAGHAN_2D_H
 
 #include "sph_state.h"
 
@@ -11,4 +11,4 @@
 void celij_bc_monaghan_2d(struct sph_state *s, int j1, int j2, int kind_p1,
                           int ini_kind_p2, int lx2);
 
-#endif
+#endif /* MSPH_CELIJ_BC_MONAGHAN_2D_H */

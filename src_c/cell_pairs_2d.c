@@ -11,11 +11,12 @@
 #include "ac_periodic_2d.h"
 #include "celij_2d.h"
 #include "self_2d.h"
+#include "sph_pass.h"
 
 void cell_pairs_2d(struct sph_state *s, int iwhat)
 {
     int ncx = s->gi->ncx, ncz = s->gi->ncz, nct = s->gi->nct;
-    int fluid_only = iwhat >= 2 && iwhat <= 7;
+    int fluid_only = sph_pass_fluid_only(iwhat);
     for (int kind_p1 = fluid_only ? 2 : 1; kind_p1 <= 2; kind_p1++) {
         int ini_kind_p2 = (kind_p1 == 1 || fluid_only) ? 2 : 1;
         for (int lz = 1; lz <= ncz; lz++) {

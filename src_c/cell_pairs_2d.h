@@ -1,8 +1,8 @@
 /* cell_pairs_2d.h -- visits the neighbour pairs of the cell lists in the
  * legacy order, which fixes the summation order and so the bits (twin of
  * legacy_f/cell_pairs_2D.f; spec algorithm.md 5.2, 12). */
-#ifndef CELL_PAIRS_2D_H
-#define CELL_PAIRS_2D_H
+#ifndef MSPH_CELL_PAIRS_2D_H
+#define MSPH_CELL_PAIRS_2D_H
 
 #include "sph_state.h"
 
@@ -10,4 +10,4 @@
  * 5 colour, 6 normal, 7 curvature, 8 adhesion and cohesion (Micro-SPH) */
 void cell_pairs_2d(struct sph_state *s, int iwhat);
 
-#endif
+#endif /* MSPH_CELL_PAIRS_2D_H */

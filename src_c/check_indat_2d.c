@@ -4,6 +4,8 @@
  * deck-format.md 6). */
 #include "check_indat_2d.h"
 
+/* the C twins of legacy_f/indat_bad_2D.f and indat_bad_real_2D.f: the
+ * record of an unusable INDAT value (the legacy stops; C returns) */
 static int bad_int(struct sph_state *s, int status, int line, const char *item,
                    int v, const char *why)
 {

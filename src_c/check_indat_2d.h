@@ -1,7 +1,7 @@
 /* check_indat_2d.h -- validates the INDAT values (twin of
  * legacy_f/check_indat_2D.f). */
-#ifndef CHECK_INDAT_2D_H
-#define CHECK_INDAT_2D_H
+#ifndef MSPH_CHECK_INDAT_2D_H
+#define MSPH_CHECK_INDAT_2D_H
 
 #include "sph_state.h"
 
@@ -10,4 +10,4 @@
  * capacities (hybrid builds), not to msph */
 int check_indat_2d(struct sph_state *s);
 
-#endif
+#endif /* MSPH_CHECK_INDAT_2D_H */

@@ -1,8 +1,8 @@
 /* check_limits_2d.h -- before each cell rebuild: periodic wrap, lost
  * particles, growth of the cell rows (twin of legacy_f/check_limits_2D.f;
  * spec algorithm.md 11, 12, 17.15). */
-#ifndef CHECK_LIMITS_2D_H
-#define CHECK_LIMITS_2D_H
+#ifndef MSPH_CHECK_LIMITS_2D_H
+#define MSPH_CHECK_LIMITS_2D_H
 
 #include "sph_state.h"
 
@@ -10,4 +10,4 @@
  * the grid cannot grow */
 int check_limits_2d(struct sph_state *s);
 
-#endif
+#endif /* MSPH_CHECK_LIMITS_2D_H */

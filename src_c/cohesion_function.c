@@ -5,6 +5,7 @@
 #include "cohesion_function.h"
 
 #include "cell_pairs_2d.h"
+#include "sph_pass.h"
 
 void cohesion_function(struct sph_state *s)
 {
@@ -13,7 +14,7 @@ void cohesion_function(struct sph_state *s)
         any |= s->mr->beta_phase[k] != 0.0f;
     if (!any)
         return;
-    cell_pairs_2d(s, 8);
+    cell_pairs_2d(s, SPH_PASS_ADHESION);
     for (int i = s->ii->nb + 1; i <= s->ii->np; i++) {
         s->udot[i] = s->ax[i];
         s->wdot[i] = s->az[i];

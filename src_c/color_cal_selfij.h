@@ -1,11 +1,11 @@
 /* color_cal_selfij.h -- same-cell visit of cell j1 of the colour pass: fluid
  * pairs, j after i in the list (twin of legacy_f/color_cal_selfij.f; thesis
  * Appendix A; spec microsph.md). */
-#ifndef COLOR_CAL_SELFIJ_H
-#define COLOR_CAL_SELFIJ_H
+#ifndef MSPH_COLOR_CAL_SELFIJ_H
+#define MSPH_COLOR_CAL_SELFIJ_H
 
 #include "sph_state.h"
 
 void color_cal_selfij(struct sph_state *s, int j1);
 
-#endif
+#endif /* MSPH_COLOR_CAL_SELFIJ_H */

@@ -5,13 +5,14 @@
 #include "color_function.h"
 
 #include "cell_pairs_2d.h"
+#include "sph_pass.h"
 
 void color_function(struct sph_state *s)
 {
     int np = s->ii->np, P = s->mi->icolour_phase;
     for (int i = 1; i <= np; i++)
         s->colour[i] = 0.0f;
-    cell_pairs_2d(s, 5);
+    cell_pairs_2d(s, SPH_PASS_COLOUR);
     for (int i = s->ii->nb + 1; i <= np; i++)
         if (s->iphase[i] == P)
             s->colour[i] = s->colour[i] + s->pVol[i] * s->cr->adh;

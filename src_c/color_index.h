@@ -1,7 +1,7 @@
 /* color_index.h -- the phase of every particle at start-up (twin of
  * legacy_f/color_index.f; thesis Appendix A; spec microsph.md 1). */
-#ifndef COLOR_INDEX_H
-#define COLOR_INDEX_H
+#ifndef MSPH_COLOR_INDEX_H
+#define MSPH_COLOR_INDEX_H
 
 #include "sph_state.h"
 
@@ -9,4 +9,4 @@
  * MSPH_EINPUT when a phase gets no fluid particle */
 int color_index(struct sph_state *s);
 
-#endif
+#endif /* MSPH_COLOR_INDEX_H */

@@ -6,6 +6,7 @@
 #include "densityfilter_mls_2d.h"
 
 #include "cell_pairs_2d.h"
+#include "sph_pass.h"
 #include "eos_update.h"
 #include "lu_decomposition_2d.h"
 
@@ -20,7 +21,7 @@ int densityfilter_mls_2d(struct sph_state *s)
         s->rhop_sum[i] = 0.0f;
     }
 
-    cell_pairs_2d(s, 3);
+    cell_pairs_2d(s, SPH_PASS_MLS_MOMENTS);
 
     for (int i = nb + 1; i <= np; i++) {
         float *a = &s->A_MLS[6 * i];
@@ -34,7 +35,7 @@ int densityfilter_mls_2d(struct sph_state *s)
             return st;
     }
 
-    cell_pairs_2d(s, 4);
+    cell_pairs_2d(s, SPH_PASS_MLS_DENSITY);
 
     for (int i = nb + 1; i <= np; i++) {
         s->rhop_sum[i] = s->rhop_sum[i] + s->beta0_MLS[i] * adh * s->pm[i];

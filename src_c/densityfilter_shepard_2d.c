@@ -5,6 +5,7 @@
 #include "densityfilter_shepard_2d.h"
 
 #include "cell_pairs_2d.h"
+#include "sph_pass.h"
 #include "eos_update.h"
 
 void densityfilter_shepard_2d(struct sph_state *s)
@@ -15,7 +16,7 @@ void densityfilter_shepard_2d(struct sph_state *s)
         s->sum_wab[i] = 0.0f;
         s->rhop_sum[i] = 0.0f;
     }
-    cell_pairs_2d(s, 2);
+    cell_pairs_2d(s, SPH_PASS_SHEPARD);
     for (int i = nb + 1; i <= np; i++) {
         s->sum_wab[i] = s->sum_wab[i] + adh * s->pm[i] / s->rhop[i];
         s->rhop_sum[i] = s->rhop_sum[i] + adh * s->pm[i];

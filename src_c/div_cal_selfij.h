@@ -1,11 +1,11 @@
 /* div_cal_selfij.h -- same-cell visit of cell j1 of the curvature pass: fluid
  * pairs, j after i in the list (twin of legacy_f/div_cal_selfij.f; thesis
  * Appendix A; spec microsph.md). */
-#ifndef DIV_CAL_SELFIJ_H
-#define DIV_CAL_SELFIJ_H
+#ifndef MSPH_DIV_CAL_SELFIJ_H
+#define MSPH_DIV_CAL_SELFIJ_H
 
 #include "sph_state.h"
 
 void div_cal_selfij(struct sph_state *s, int j1);
 
-#endif
+#endif /* MSPH_DIV_CAL_SELFIJ_H */

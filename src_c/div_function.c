@@ -4,6 +4,7 @@
 #include "div_function.h"
 
 #include "cell_pairs_2d.h"
+#include "sph_pass.h"
 
 void div_function(struct sph_state *s)
 {
@@ -13,7 +14,7 @@ void div_function(struct sph_state *s)
         s->curv_den[i] = 0.0f;
         s->curv[i] = 0.0f;
     }
-    cell_pairs_2d(s, 7);
+    cell_pairs_2d(s, SPH_PASS_CURVATURE);
     for (int i = s->ii->nb + 1; i <= np; i++) {
         if (s->i_interface[i] == 1) {
             s->curv_den[i] = s->curv_den[i] + s->pVol[i] * s->cr->adh;

@@ -1,7 +1,7 @@
 /* divide_2d.h -- appends particles to the cell lists (twin of
  * legacy_f/divide_2D.f; spec algorithm.md 5.1, 17.15). */
-#ifndef DIVIDE_2D_H
-#define DIVIDE_2D_H
+#ifndef MSPH_DIVIDE_2D_H
+#define MSPH_DIVIDE_2D_H
 
 #include "sph_state.h"
 
@@ -11,4 +11,4 @@
  * makes the lists grow in msph. */
 int divide_2d(struct sph_state *s, int n_start, int n_end, int ikind);
 
-#endif
+#endif /* MSPH_DIVIDE_2D_H */

@@ -1,5 +1,6 @@
 /* eos_tait_2d.c -- Tait EoS (spec algorithm.md 4, 17.3).  The power
- * (rho/rho0)^i_gamma is the integer power of Fortran's ** (fort_powi). */
+ * (rho/rho0)^i_gamma is the integer power of Fortran's ** (fort_powi); twin of
+ * legacy_f/EoS_Tait_2D.f. */
 #include "eos_tait_2d.h"
 
 #include "fortran_math.h"

@@ -1,7 +1,7 @@
 /* getdata_2d.h -- start-up of the solver (twin of legacy_f/getdata_2D.f;
  * spec algorithm.md 2, 17.1; file-formats.md 2, 4.6). */
-#ifndef GETDATA_2D_H
-#define GETDATA_2D_H
+#ifndef MSPH_GETDATA_2D_H
+#define MSPH_GETDATA_2D_H
 
 #include "sph_state.h"
 
@@ -11,4 +11,4 @@
  * cell grid.  Nothing is written. */
 int getdata_2d(struct sph_state *s);
 
-#endif
+#endif /* MSPH_GETDATA_2D_H */

@@ -1,11 +1,11 @@
 /* getdata_dumps_2d.h -- debugging aid: the steps listed in the
  * environment variable MSPH_DUMP_STEPS (twin of
  * legacy_f/getdata_dumps_2D.f). */
-#ifndef GETDATA_DUMPS_2D_H
-#define GETDATA_DUMPS_2D_H
+#ifndef MSPH_GETDATA_DUMPS_2D_H
+#define MSPH_GETDATA_DUMPS_2D_H
 
 #include "sph_state.h"
 
 void getdata_dumps_2d(struct sph_state *s);
 
-#endif
+#endif /* MSPH_GETDATA_DUMPS_2D_H */

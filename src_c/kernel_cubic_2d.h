@@ -1,8 +1,8 @@
 /* kernel_cubic_2d.h -- cubic spline kernel W and grad_i W of one pair,
  * truncated at q = 2 (twin of legacy_f/kernel_cubic_2D.f; spec algorithm.md
  * 3, 17.2). */
-#ifndef KERNEL_CUBIC_2D_H
-#define KERNEL_CUBIC_2D_H
+#ifndef MSPH_KERNEL_CUBIC_2D_H
+#define MSPH_KERNEL_CUBIC_2D_H
 
 #include "sph_state.h"
 
@@ -11,4 +11,4 @@
 void kernel_cubic_2d(const struct sph_state *s, xz_t drx, xz_t drz, float rr2,
                      float *frx, float *frz, float *wab);
 
-#endif
+#endif /* MSPH_KERNEL_CUBIC_2D_H */

@@ -1,8 +1,8 @@
 /* lu_decomposition_2d.h -- first column of the inverse of a 3x3 MLS
  * moment matrix (twin of legacy_f/LU_decomposition_2D.f; spec algorithm.md
  * 8, 17.14 step 3). */
-#ifndef LU_DECOMPOSITION_2D_H
-#define LU_DECOMPOSITION_2D_H
+#ifndef MSPH_LU_DECOMPOSITION_2D_H
+#define MSPH_LU_DECOMPOSITION_2D_H
 
 #include "sph_state.h"
 
@@ -12,4 +12,4 @@
 int lu_decomposition_2d(struct sph_state *s, float amat[3][3], float a11, int i,
                         float *beta0, float *beta1x, float *beta1z);
 
-#endif
+#endif /* MSPH_LU_DECOMPOSITION_2D_H */

@@ -2,8 +2,8 @@
  * counterpart of SPHYSICS_2D.  The solver modules exist once per XZ kind
  * (Makefile): msph_solve is the single-precision build, msph_solve_xz8
  * the double-precision one; msph.c chooses from precision_kind.2D. */
-#ifndef MSPH_SOLVE_H
-#define MSPH_SOLVE_H
+#ifndef MSPH_MSPH_SOLVE_H
+#define MSPH_MSPH_SOLVE_H
 
 #include "msph_error.h"
 
@@ -16,4 +16,4 @@ struct msph_solve_options {
 int msph_solve(const struct msph_solve_options *opt, msph_error *e);
 int msph_solve_xz8(const struct msph_solve_options *opt, msph_error *e);
 
-#endif
+#endif /* MSPH_MSPH_SOLVE_H */

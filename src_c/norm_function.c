@@ -6,6 +6,7 @@
 #include <math.h>
 
 #include "cell_pairs_2d.h"
+#include "sph_pass.h"
 
 void norm_function(struct sph_state *s)
 {
@@ -18,7 +19,7 @@ void norm_function(struct sph_state *s)
         s->unz[i] = 0.0f;
         s->i_interface[i] = 0;
     }
-    cell_pairs_2d(s, 6);
+    cell_pairs_2d(s, SPH_PASS_NORMAL);
     float thr = s->mr->eps_n / s->ir->h;
     for (int i = s->ii->nb + 1; i <= np; i++) {
         s->anorm[i] = sqrtf(s->anx[i] * s->anx[i] + s->anz[i] * s->anz[i]);

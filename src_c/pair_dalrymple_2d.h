@@ -3,8 +3,8 @@
  * algorithm.md 5.4, 17.5, Dalrymple branch).  The neighbour-cell and the
  * same-cell visits (celij_bc_dalrymple_2d, self_bc_dalrymple_2d) both
  * call it; legacy_f's twin is pair_Dalrymple_2D.f. */
-#ifndef PAIR_DALRYMPLE_2D_H
-#define PAIR_DALRYMPLE_2D_H
+#ifndef MSPH_PAIR_DALRYMPLE_2D_H
+#define MSPH_PAIR_DALRYMPLE_2D_H
 
 #include "pair_prepare.h"
 #include "viscosity_2d.h"
@@ -30,4 +30,4 @@ pair_dalrymple_2d(struct sph_state *s, struct sph_visit_acc *acc, int i, int j,
         pair_vorticity(s, &q);
 }
 
-#endif
+#endif /* MSPH_PAIR_DALRYMPLE_2D_H */

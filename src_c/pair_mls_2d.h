@@ -3,8 +3,8 @@
  * pass 2 the corrected density; products with the separation and the
  * additions in the XZ kind (spec algorithm.md 8, 17.14 steps 2 and 4;
  * twin of legacy_f/pair_MLS_2D.f). */
-#ifndef PAIR_MLS_2D_H
-#define PAIR_MLS_2D_H
+#ifndef MSPH_PAIR_MLS_2D_H
+#define MSPH_PAIR_MLS_2D_H
 
 #include "cell_visit.h"
 #include "kernel_2d.h"
@@ -49,4 +49,4 @@ static inline void pair_mls_density_2d(struct sph_state *s,
     s->rhop_sum[j] = s->rhop_sum[j] + s->pm[i] * wj;
 }
 
-#endif
+#endif /* MSPH_PAIR_MLS_2D_H */

@@ -4,8 +4,8 @@
  * particle the repulsive force and the wall friction (spec algorithm.md
  * 5.4, 17.5, Monaghan branch).  Called by celij_bc_monaghan_2d and
  * self_bc_monaghan_2d; legacy_f's twin is pair_Monaghan_2D.f. */
-#ifndef PAIR_MONAGHAN_2D_H
-#define PAIR_MONAGHAN_2D_H
+#ifndef MSPH_PAIR_MONAGHAN_2D_H
+#define MSPH_PAIR_MONAGHAN_2D_H
 
 #include "monaghanbc_2d.h"
 #include "pair_prepare.h"
@@ -58,4 +58,4 @@ pair_monaghan_2d(struct sph_state *s, struct sph_visit_acc *acc, int i, int j,
     }
 }
 
-#endif
+#endif /* MSPH_PAIR_MONAGHAN_2D_H */

@@ -1,7 +1,7 @@
 /* pair_shepard_2d.h -- Shepard filter sums of one fluid pair (spec
  * algorithm.md 8, 17.14; twin of legacy_f/pair_Shepard_2D.f). */
-#ifndef PAIR_SHEPARD_2D_H
-#define PAIR_SHEPARD_2D_H
+#ifndef MSPH_PAIR_SHEPARD_2D_H
+#define MSPH_PAIR_SHEPARD_2D_H
 
 #include "cell_visit.h"
 #include "kernel_2d.h"
@@ -19,4 +19,4 @@ static inline void pair_shepard_2d(struct sph_state *s,
     s->rhop_sum[j] = s->rhop_sum[j] + s->pm[i] * wab;
 }
 
-#endif
+#endif /* MSPH_PAIR_SHEPARD_2D_H */

@@ -1,8 +1,8 @@
 /* pair_viscosity_2d.h -- the viscosity of a pair when the Micro-SPH
  * phases differ (twin of legacy_f/pair_viscosity_2D.f; spec microsph.md
  * 1). */
-#ifndef PAIR_VISCOSITY_2D_H
-#define PAIR_VISCOSITY_2D_H
+#ifndef MSPH_PAIR_VISCOSITY_2D_H
+#define MSPH_PAIR_VISCOSITY_2D_H
 
 #include "sph_state.h"
 
@@ -12,4 +12,4 @@
  * (the binding stores it for Fortran callers). */
 float pair_viscosity_2d(const struct sph_state *s, int i, int j);
 
-#endif
+#endif /* MSPH_PAIR_VISCOSITY_2D_H */

@@ -1,8 +1,8 @@
 /* periodicitycorrection_2d.h -- x-periodic correction of a pair
  * separation in a neighbour visit (twin of
  * legacy_f/periodicityCorrection_2D.f; spec algorithm.md 12, 17.9). */
-#ifndef PERIODICITYCORRECTION_2D_H
-#define PERIODICITYCORRECTION_2D_H
+#ifndef MSPH_PERIODICITYCORRECTION_2D_H
+#define MSPH_PERIODICITYCORRECTION_2D_H
 
 #include "sph_state.h"
 
@@ -11,4 +11,4 @@
 void periodicitycorrection_2d(const struct sph_state *s, int i, int j,
                               xz_t *drx, int lx2);
 
-#endif
+#endif /* MSPH_PERIODICITYCORRECTION_2D_H */

@@ -31,6 +31,8 @@ static int bad(struct sph_state *s, int line, const char *item, const char *msg)
 }
 
 /* the next line of the file split into blank-separated tokens */
+/* next_line and parse are the C twins of legacy_f/msph_line_2D.f (the
+ * next line of an item) and msph_check_2D.f (its keyword and values) */
 static int next_line(struct sph_state *s, const char *text, long size,
                      long *pos, struct mline *ml, const char *item)
 {

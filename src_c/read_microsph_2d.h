@@ -1,8 +1,8 @@
 /* read_microsph_2d.h -- the Micro-SPH options of the run folder's
  * MICROSPH file (twin of legacy_f/read_microsph_2D.f; layout in
  * docs/microsph.md). */
-#ifndef READ_MICROSPH_2D_H
-#define READ_MICROSPH_2D_H
+#ifndef MSPH_READ_MICROSPH_2D_H
+#define MSPH_READ_MICROSPH_2D_H
 
 #include "sph_state.h"
 
@@ -11,4 +11,4 @@
  * the line and item on a bad value */
 int read_microsph_2d(struct sph_state *s);
 
-#endif
+#endif /* MSPH_READ_MICROSPH_2D_H */

@@ -1,8 +1,8 @@
 /* self_bc_monaghan_2d.h -- same-cell visit of cell j1 with repulsive (Monaghan)
  * boundaries (twin of legacy_f/self_BC_Monaghan_2D.f; spec algorithm.md 5.2
  * item 6). */
-#ifndef SELF_BC_MONAGHAN_2D_H
-#define SELF_BC_MONAGHAN_2D_H
+#ifndef MSPH_SELF_BC_MONAGHAN_2D_H
+#define MSPH_SELF_BC_MONAGHAN_2D_H
 
 #include "sph_state.h"
 
@@ -11,4 +11,4 @@
 void self_bc_monaghan_2d(struct sph_state *s, int j1, int kind_p1,
                          int ini_kind_p2);
 
-#endif
+#endif /* MSPH_SELF_BC_MONAGHAN_2D_H */

@@ -1,7 +1,7 @@
 /* sphysics_2d.h -- the solver: start-up and main time loop (twin of
  * legacy_f/SPHYSICS_2D.f; spec algorithm.md 14, file-formats.md 3-4). */
-#ifndef SPHYSICS_2D_H
-#define SPHYSICS_2D_H
+#ifndef MSPH_SPHYSICS_2D_H
+#define MSPH_SPHYSICS_2D_H
 
 #include "sph_state.h"
 
@@ -17,4 +17,4 @@ int sphysics_2d(struct sph_state *s);
 /* the same with a progress callback */
 int sphysics_2d_run(struct sph_state *s, sph_progress_fn progress, void *data);
 
-#endif
+#endif /* MSPH_SPHYSICS_2D_H */

@@ -2,8 +2,8 @@
  * step share (spec algorithm.md 17.12 steps 1-5, 17.13): the first force
  * evaluation with dt_p, the start-of-step copies, the fluid and boundary
  * half steps, and the half-step positions and velocities. */
-#ifndef STEP_COMMON_H
-#define STEP_COMMON_H
+#ifndef MSPH_STEP_COMMON_H
+#define MSPH_STEP_COMMON_H
 
 #include "dump_keep_rates_2d.h"
 #include "eos_update.h"
@@ -69,4 +69,4 @@ static inline int step_first_half(struct sph_state *s, float dt_2, float *dt_p)
     return MSPH_OK;
 }
 
-#endif
+#endif /* MSPH_STEP_COMMON_H */

@@ -1,7 +1,7 @@
 /* viscosity_laminar_2d.h -- laminar viscosity (Lo and Shao) of one pair
  * (twin of legacy_f/viscosity_laminar_2D.f; spec algorithm.md 5.5, 17.7). */
-#ifndef VISCOSITY_LAMINAR_2D_H
-#define VISCOSITY_LAMINAR_2D_H
+#ifndef MSPH_VISCOSITY_LAMINAR_2D_H
+#define MSPH_VISCOSITY_LAMINAR_2D_H
 
 #include "sph_pair.h"
 #include "sph_state.h"
@@ -32,4 +32,4 @@ static inline float viscosity_laminar_apply(struct sph_state *s,
     return -(0.5f * k * (q->dux * q->dux + q->dwz * q->dwz));
 }
 
-#endif
+#endif /* MSPH_VISCOSITY_LAMINAR_2D_H */

@@ -67,7 +67,7 @@ BUILD=$REPO/build
 export -f check_hybrid deck_of cmp_files pass fail
 export w BIN REPO BUILD
 
-mods=$(make -s list-modules)
+mods=$(make -s --no-print-directory print-MODULES)
 for m in $mods; do echo "$m ${MAP[$m]:-s04 s05}"; done |
   xargs -P 2 -L 1 bash -c 'check_hybrid "$0" "$0" "${*}"'
 all_decks=$(for d in inputs/short/*.txt; do basename "$d" | cut -d_ -f1; done | tr '\n' ' ')

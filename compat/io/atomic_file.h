@@ -22,4 +22,4 @@ int atomic_open(atomic_file *f, const char *name, msph_error *e);
  * returns MSPH_EIO */
 int atomic_close(atomic_file *f, msph_error *e);
 
-#endif
+#endif /* MSPH_ATOMIC_FILE_H */

@@ -48,4 +48,4 @@ void fort_list_real8(double v, char out[27]);
 /* list-directed character item: one blank, then the text */
 void fort_list_char(const char *s, char *out, int outsz);
 
-#endif
+#endif /* MSPH_FORTRAN_FORMAT_H */

@@ -81,4 +81,4 @@ static inline int64_t fort_i8_mul(int64_t a, int64_t b)
     return (int64_t)((uint64_t)a * (uint64_t)b);
 }
 
-#endif
+#endif /* MSPH_FORTRAN_INTRINSICS_H */

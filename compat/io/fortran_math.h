@@ -25,4 +25,4 @@ static inline int fort_nint(float x)
     return (int)lroundf(x);
 }
 
-#endif
+#endif /* MSPH_FORTRAN_MATH_H */

@@ -15,4 +15,4 @@ int fort_read_real8(const char *field, int w, int d, double *v);
 /* an Iw field: blanks ignored, all blank = 0; 0 = converted, 1 = not */
 int fort_read_int(const char *field, int w, long *v);
 
-#endif
+#endif /* MSPH_FORTRAN_READ_H */

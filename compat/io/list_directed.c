@@ -1,6 +1,9 @@
 /* list_directed.c -- gfortran's list-directed READ over a text in memory
  * (list_directed.h; spec deck-format.md 1, docs/decks.md 1 and 3).
  *
+ * ld_read_int and ld_read_real4 are the C twins of the solver's
+ * legacy_f/read_int_2D.f and read_real_2D.f (src_c/twins.tsv).
+ *
  * ld_read is the C twin of legacy_f/gen/deck_read.f, ld_nextline of
  * deck_nextline.f and ld_conv of deck_conv.f: same states, same checks in
  * the same order, same messages.  ld_conv_int / ld_conv_real* follow the

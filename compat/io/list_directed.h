@@ -101,4 +101,4 @@ int ld_conv_value(ld_reader *rd, char type, const char *val, int lv, int j,
  * when it cannot be read, MSPH_ENOMEM. */
 int ld_load_file(const char *path, char **text, long *size, msph_error *e);
 
-#endif
+#endif /* MSPH_LIST_DIRECTED_H */

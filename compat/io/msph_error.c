@@ -1,4 +1,6 @@
-/* msph_error.c -- the error record of the C code (msph_error.h). */
+/* msph_error.c -- the error record of the C code (msph_error.h): the C
+ * twin of legacy_f/error_2D.f, which reports and stops; msph_error_set
+ * records and the caller returns the status (src_c/twins.tsv). */
 #include "msph_error.h"
 
 #include <stdarg.h>

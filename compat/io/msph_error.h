@@ -4,8 +4,8 @@
  * naming the file, the line and the item; only the programs' top level
  * (msph, msph-compare, the Fortran wrappers of hybrid builds) prints it
  * and exits (GSL's convention). */
-#ifndef MSPH_ERROR_H
-#define MSPH_ERROR_H
+#ifndef MSPH_MSPH_ERROR_H
+#define MSPH_MSPH_ERROR_H
 
 #include <stddef.h> /* NULL for the optional arguments */
 
@@ -41,4 +41,4 @@ void msph_error_format(const msph_error *e, const char *prog, char *out,
  * scope errors, 2 for I/O and memory, 3 for limits and run stops) */
 int msph_error_exit_code(const msph_error *e);
 
-#endif
+#endif /* MSPH_MSPH_ERROR_H */

@@ -21,4 +21,4 @@ int ifind(int n, const int64_t *key, int64_t k);
 /* timestep_checks_2d.c: the Courant and viscous time-step limits (log) */
 void timestep_checks_2d(struct gen_state *g);
 
-#endif
+#endif /* MSPH_GEN_CHECKS_H */

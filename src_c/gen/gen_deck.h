@@ -28,4 +28,4 @@ int fill_drop_2d(struct gen_state *g);
 /* fill_list_2d.c: particles typed one by one (initial fluid 1) */
 int fill_list_2d(struct gen_state *g);
 
-#endif
+#endif /* MSPH_GEN_DECK_H */

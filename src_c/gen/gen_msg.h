@@ -43,4 +43,4 @@ void gen_log_printf(struct gen_state *g, const char *fmt, ...)
  * 'r' REAL(4) (passed as double), 'd' REAL(8) */
 void gen_log_list(struct gen_state *g, const char *types, ...);
 
-#endif
+#endif /* MSPH_GEN_MSG_H */

@@ -50,4 +50,4 @@ int msph_regions_box(struct gen_state *g);
  * need the spacing, the boundary type and the periodicity */
 int msph_geom_box(struct gen_state *g);
 
-#endif
+#endif /* MSPH_GEN_MSPH_H */

@@ -39,4 +39,4 @@ void hydrostatic_2d(const struct gen_state *g, double z, double Zs, float *rho,
 /* normals_2d.c: normals xnb, znb of the Monaghan boundary particles */
 int normals_2d(struct gen_state *g);
 
-#endif
+#endif /* MSPH_GEN_PARTICLES_H */

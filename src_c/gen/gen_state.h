@@ -135,4 +135,4 @@ int add_particle(struct gen_state *g, double x, double z);
  * inside a cylinder; otherwise add_particle */
 int add_fluid(struct gen_state *g, double x, double z, int *kept);
 
-#endif
+#endif /* MSPH_GEN_STATE_H */

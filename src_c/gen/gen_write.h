@@ -37,4 +37,4 @@ int write_side_files(struct gen_state *g);
 void put_list_int(FILE *f, int v);
 void put_list_real4(FILE *f, float v);
 
-#endif
+#endif /* MSPH_GEN_WRITE_H */

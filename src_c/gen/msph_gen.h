@@ -2,8 +2,8 @@
  * deck-format.md, particle-generation.md, file-formats.md 2), as one call.
  * A one-to-one C port of legacy_f/gen; its output files are byte-identical
  * to those of build/bin/SPHYSICSgen_2D. */
-#ifndef MSPH_GEN_H
-#define MSPH_GEN_H
+#ifndef MSPH_MSPH_GEN_H
+#define MSPH_MSPH_GEN_H
 
 #include <stdio.h>
 
@@ -18,4 +18,4 @@
 int msph_gen_run(const char *deck_path, const char *outdir, FILE *log,
                  msph_error *e);
 
-#endif
+#endif /* MSPH_MSPH_GEN_H */
