@@ -7,5 +7,7 @@ set -u
 . "$(dirname "$0")/tools/common.sh"
 if [ ! -d "$REF" ]; then skip "sphysics-ref: $REF not found"; exit 0; fi
 export GEN="$BIN/msph gen" GEN_TAKES_PATH=1 SOLVE="$BIN/msph solve --quiet" LABEL_PREFIX="msph "
-ls -d "$REF"/*/ "$REF"/generator/*/ | sed 's:/$::' | grep -v '/generator$' |
+# (examples/ holds the shipped SPHysics decks, no stored outputs: not a
+# reference folder)
+ls -d "$REF"/*/ "$REF"/generator/*/ | sed 's:/$::' | grep -v -e '/generator$' -e '/examples$' |
   xargs -P 2 -n 1 "$REPO/tests/tools/check_ref_folder.sh"

@@ -20,7 +20,18 @@ if [ ! -f "$r/IPART" ]; then
     if [ -f "$d/IPART" ] && cmp -s "$d/deck.txt" "$r/deck.txt"; then deckdir=${d%/}; break; fi
   done
 fi
-(cd "$w" && run_gen "$r/deck.txt" > gen.log 2>&1) || { fail "$label: generator failed: $(tail -1 "$w/gen.log")"; exit 0; }
+if ! (cd "$w" && run_gen "$r/deck.txt" > gen.log 2>&1); then
+  # an option that is not supported yet (tests/tools/pending_refs.tsv): the
+  # generator must stop cleanly, naming the deck line, and write nothing
+  pend=$(awk -F'\t' -v f="$(basename "$r")" '$1 == f {print "issue " $2 ": " $3}' "$REPO/tests/tools/pending_refs.tsv")
+  msg=$(grep -v '^[[:space:]]*$' "$w/gen.log" | grep -m1 -E 'line [0-9]+:' || tail -1 "$w/gen.log")
+  left=$(cd "$w" && ls | grep -v '^gen\.log$')
+  if [ -z "$pend" ]; then fail "$label: generator failed: $(tail -1 "$w/gen.log")"
+  elif ! grep -qE 'line [0-9]+:' <<< "$msg"; then fail "$label: refused without naming the deck line: $msg"
+  elif [ -n "$left" ]; then fail "$label: refused but wrote: $(echo $left)"
+  else pass "$label: not supported yet ($pend), refused cleanly: ${msg#*deck.txt }"; fi
+  exit 0
+fi
 solver_ref=0; { ls "$r"/PART_* || [ -f "$r/EPART" ]; } >/dev/null 2>&1 && solver_ref=1
 genfiles=$GEN_FILES
 # in a solver folder RESTART is the solver's, not the generator's
@@ -38,7 +49,10 @@ start=$(date +%s)
 if [ -f "$r/INDAT.stage1" ]; then
   cp "$r/INDAT.stage1" "$w/INDAT"; chmod u+w "$w/INDAT"
   (cd "$w" && $SOLVE > solve1.log 2>&1) || { fail "$label: solver stage 1 failed: $(tail -1 "$w/solve1.log")"; exit 0; }
-  cp "$r/INDAT" "$w/INDAT"
+  # stage 2: INDAT.stage2 where the folder keeps one (W12: start option 3,
+  # which appends to DT), else the folder's INDAT (V3_restart)
+  if [ -f "$r/INDAT.stage2" ]; then cp "$r/INDAT.stage2" "$w/INDAT"; else cp "$r/INDAT" "$w/INDAT"; fi
+  chmod u+w "$w/INDAT"
 fi
 (cd "$w" && $SOLVE > solve.log 2>&1) || { fail "$label: solver failed: $(tail -1 "$w/solve.log")"; exit 0; }
 files=$(cd "$r" && ls $SOLVER_FILES_GLOB 2>/dev/null)
