@@ -21,8 +21,7 @@ int msph_error_set(msph_error *e, int status, const char *file, int line,
     return status;
 }
 
-void msph_error_format(const msph_error *e, const char *prog, char *out,
-                       int outsz)
+void msph_error_text(const msph_error *e, char *out, int outsz)
 {
     char where[320] = "";
     if (e->file[0] != '\0' && e->line > 0)
@@ -32,7 +31,15 @@ void msph_error_format(const msph_error *e, const char *prog, char *out,
     char item[140] = "";
     if (e->item[0] != '\0' && strcmp(e->item, e->file) != 0)
         snprintf(item, sizeof item, "%s: ", e->item);
-    snprintf(out, (size_t)outsz, "%s: %s%s%s", prog, where, item, e->msg);
+    snprintf(out, (size_t)outsz, "%s%s%s", where, item, e->msg);
+}
+
+void msph_error_format(const msph_error *e, const char *prog, char *out,
+                       int outsz)
+{
+    char text[1024];
+    msph_error_text(e, text, sizeof text);
+    snprintf(out, (size_t)outsz, "%s: %s", prog, text);
 }
 
 int msph_error_exit_code(const msph_error *e)
@@ -44,6 +51,7 @@ int msph_error_exit_code(const msph_error *e)
     case MSPH_ESCOPE:
         return 1;
     case MSPH_EIO:
+    case MSPH_ENOENT:
     case MSPH_ENOMEM:
         return 2;
     default:

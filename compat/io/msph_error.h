@@ -16,7 +16,10 @@ enum msph_status {
     MSPH_ELIMIT = 3, /* a fixed (legacy) capacity exceeded */
     MSPH_EIO = 4,    /* a file cannot be opened, read or written */
     MSPH_ENOMEM = 5, /* out of memory */
-    MSPH_ERUN = 6    /* the run cannot go on (legacy stop during a run) */
+    MSPH_ERUN = 6,   /* the run cannot go on (legacy stop during a run) */
+    MSPH_ENOENT = 7  /* the named file is not there (a caller may take that
+                      * as "missing" rather than as an error: msph-compare's
+                      * file of REF that TEST lacks) */
 };
 
 typedef struct msph_error {
@@ -37,8 +40,13 @@ int msph_error_set(msph_error *e, int status, const char *file, int line,
 void msph_error_format(const msph_error *e, const char *prog, char *out,
                        int outsz);
 
+/* the same without "PROG: ": "FILE line N: ITEM: MSG", for a record that
+ * goes into another text (a report line, a note) */
+void msph_error_text(const msph_error *e, char *out, int outsz);
+
 /* the exit status a program uses for an error record (1 for input and
- * scope errors, 2 for I/O and memory, 3 for limits and run stops) */
+ * scope errors, 2 for I/O, missing files and memory, 3 for limits and run
+ * stops) */
 int msph_error_exit_code(const msph_error *e);
 
 #endif
