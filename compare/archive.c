@@ -291,13 +291,13 @@ static void frames_for(frames_cache *fc, const char *folder, const char *rel,
     int dl = slash ? (int)(slash - rel) : 0;
     snprintf(dir, sizeof dir, "%.*s", dl, rel);
     if (!fc->valid || strcmp(dir, fc->dir) != 0) {
-        mc_error e;
+        msph_error e;
         free(fc->frames);
         fc->frames = NULL;
         snprintf(fc->dir, sizeof fc->dir, "%s", dir);
         snprintf(path, sizeof path, "%s/%s%sframes.txt", folder, dir,
                  dl ? "/" : "");
-        if (util_read_file(path, &fc->frames, &fc->nframes, &e) != MC_OK)
+        if (util_read_file(path, &fc->frames, &fc->nframes, &e) != MSPH_OK)
             fc->frames = NULL;
         fc->valid = 1;
     }
@@ -330,25 +330,28 @@ static int pack_table(hid_t g, const lf_file *t, int xz, long step,
 }
 
 static int pack_file(hid_t f, const char *folder, const char *rel, int xz,
-                     frames_cache *fc, ar_pack_info *info, mc_error *e)
+                     frames_cache *fc, ar_pack_info *info, msph_error *e)
 {
     char path[8300];
     lf_file t = {0};
     snprintf(path, sizeof path, "%s/%s", folder, rel);
     int st = util_read_file(path, &t.bytes, &t.nbytes, e);
-    if (st != MC_OK)
-        return st == MC_ENOENT ? MC_EINPUT : st;
+    if (st == MSPH_ENOENT) /* listed, then gone: not a missing file */
+        e->status = st = MSPH_EINPUT;
+    if (st != MSPH_OK)
+        return st;
     t.kind = lf_kind_of_name(rel);
     int as_table = 0;
     if (lf_is_table(t.kind)) {
-        mc_error pe;
+        msph_error pe;
         char *text = NULL;
         long n = 0;
-        if (lf_parse(&t, rel, &pe) != MC_OK) {
-            char note[1400];
-            snprintf(note, sizeof note, "%s; stored as bytes", pe.msg);
+        if (lf_parse(&t, rel, &pe) != MSPH_OK) {
+            char why[1024], note[1100];
+            msph_error_text(&pe, why, sizeof why);
+            snprintf(note, sizeof note, "%s; stored as bytes", why);
             sl_push(&info->notes, note);
-        } else if (lf_format(&t, &text, &n, &pe) != MC_OK || n != t.nbytes ||
+        } else if (lf_format(&t, &text, &n, &pe) != MSPH_OK || n != t.nbytes ||
                    memcmp(text, t.bytes, n) != 0) {
             char note[1400];
             snprintf(note, sizeof note, "%s: the writer does not give back "
@@ -388,27 +391,24 @@ static int pack_file(hid_t f, const char *folder, const char *rel, int xz,
     info->nfiles++;
     info->text_bytes += t.nbytes;
     lf_free(&t);
-    if (bad) {
-        mc_seterr(e, "%s: HDF5 cannot store %s", path, rel);
-        return MC_ESYS;
-    }
-    return MC_OK;
+    if (bad)
+        return msph_error_set(e, MSPH_EIO, path, 0, NULL,
+                              "HDF5 cannot store %s", rel);
+    return MSPH_OK;
 }
 
-static int verify(const char *archive, const char *folder, mc_error *e);
+static int verify(const char *archive, const char *folder, msph_error *e);
 
 int ar_pack(const char *folder, const char *archive, int xz_option,
             const strlist *only, const strlist *skip, ar_pack_info *info,
-            mc_error *e)
+            msph_error *e)
 {
     strlist tree = {0}, skipped = {0};
     memset(info, 0, sizeof *info);
-    if (util_path_type(folder) != 1) {
-        mc_seterr(e, "%s: not a folder", folder);
-        return MC_EINPUT;
-    }
+    if (util_path_type(folder) != 1)
+        return msph_error_set(e, MSPH_EINPUT, folder, 0, NULL, "not a folder");
     int st = util_list_tree(folder, &tree, e);
-    if (st != MC_OK)
+    if (st != MSPH_OK)
         return st;
     if (!lf_folder_xz(folder, &info->xz, info->xz_source,
                       sizeof info->xz_source)) {
@@ -419,8 +419,9 @@ int ar_pack(const char *folder, const char *archive, int xz_option,
     if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0 ||
         H5Zfilter_avail(H5Z_FILTER_SHUFFLE) <= 0) {
         sl_free(&tree);
-        mc_seterr(e, "this HDF5 library has no deflate or shuffle filter");
-        return MC_ESYS;
+        return msph_error_set(e, MSPH_EIO, NULL, 0, NULL,
+                              "this HDF5 library has no deflate or shuffle "
+                              "filter");
     }
     /* an archive written into the folder it packs is not packed itself */
     struct stat ast;
@@ -442,18 +443,17 @@ int ar_pack(const char *folder, const char *archive, int xz_option,
         have_old = stat(archive, &ast) == 0;
     if (f < 0) {
         sl_free(&tree);
-        mc_seterr(e, "%s: cannot create the archive", archive);
-        return MC_ESYS;
+        return msph_error_set(e, MSPH_EIO, archive, 0, NULL,
+                              "cannot create the archive");
     }
     if (put_str(f, "format", AR_FORMAT) < 0 ||
         put_long(f, "version", AR_VERSION) < 0 ||
         put_long(f, "xz_kind", info->xz) < 0 ||
-        put_str(f, "xz_source", info->xz_source) < 0) {
-        mc_seterr(e, "%s: cannot write the archive attributes", archive);
-        st = MC_ESYS;
-    }
+        put_str(f, "xz_source", info->xz_source) < 0)
+        st = msph_error_set(e, MSPH_EIO, archive, 0, NULL,
+                            "cannot write the archive attributes");
     frames_cache fc = {0, {0}, NULL, 0};
-    for (int i = 0; i < tree.n && st == MC_OK; i++) {
+    for (int i = 0; i < tree.n && st == MSPH_OK; i++) {
         const char *rel = tree.v[i];
         long len = (long)strlen(rel);
         int under_skipped = 0;
@@ -466,16 +466,17 @@ int ar_pack(const char *folder, const char *archive, int xz_option,
             snprintf(dname, sizeof dname, "%.*s", (int)len - 1, rel);
             if (!util_selected(dname, NULL, skip)) {
                 st = sl_push(&skipped, rel);
+                if (st != MSPH_OK)
+                    msph_error_set(e, st, NULL, 0, NULL, "out of memory");
                 continue;
             }
             if (only && only->n > 0)
                 continue; /* folders come with their selected files */
             hid_t g = -1;
             if (ensure_parents(f, dname) < 0 || (g = new_group(f, dname)) < 0 ||
-                put_str(g, "kind", "folder") < 0) {
-                mc_seterr(e, "%s: HDF5 cannot store folder %s", archive, dname);
-                st = MC_ESYS;
-            }
+                put_str(g, "kind", "folder") < 0)
+                st = msph_error_set(e, MSPH_EIO, archive, 0, NULL,
+                                    "HDF5 cannot store folder %s", dname);
             if (g >= 0)
                 H5Gclose(g);
             continue;
@@ -493,13 +494,12 @@ int ar_pack(const char *folder, const char *archive, int xz_option,
     free(fc.frames);
     sl_free(&tree);
     sl_free(&skipped);
-    if (H5Fclose(f) < 0 && st == MC_OK) {
-        mc_seterr(e, "%s: cannot close the archive", archive);
-        st = MC_ESYS;
-    }
-    if (st == MC_OK)
+    if (H5Fclose(f) < 0 && st == MSPH_OK)
+        st = msph_error_set(e, MSPH_EIO, archive, 0, NULL,
+                            "cannot close the archive");
+    if (st == MSPH_OK)
         st = verify(archive, folder, e);
-    if (st != MC_OK)
+    if (st != MSPH_OK)
         remove(archive);
     return st;
 }
@@ -512,86 +512,82 @@ int ar_is_archive(const char *path)
 }
 
 static int walk(ar_reader *r, hid_t g, const char *prefix, int depth,
-                mc_error *e)
+                msph_error *e)
 {
     H5G_info_t gi;
-    if (depth > 64 || H5Gget_info(g, &gi) < 0) {
-        mc_seterr(e, "%s: cannot read group %s", r->path, prefix);
-        return MC_EINPUT;
-    }
+    if (depth > 64 || H5Gget_info(g, &gi) < 0)
+        return msph_error_set(e, MSPH_EINPUT, r->path, 0, NULL,
+                              "cannot read group %s", prefix);
     for (hsize_t i = 0; i < gi.nlinks; i++) {
         char name[4096], full[4096];
         ssize_t len = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i,
                                          name, sizeof name, H5P_DEFAULT);
-        if (len < 0 || len >= (ssize_t)sizeof name) {
-            mc_seterr(e, "%s: bad entry in group %s", r->path, prefix);
-            return MC_EINPUT;
-        }
+        if (len < 0 || len >= (ssize_t)sizeof name)
+            return msph_error_set(e, MSPH_EINPUT, r->path, 0, NULL,
+                                  "bad entry in group %s", prefix);
         snprintf(full, sizeof full, "%s%s", prefix, name);
         hid_t c = H5Gopen2(g, name, H5P_DEFAULT);
         char kind[32];
         if (c < 0 || get_str(c, "kind", kind, sizeof kind) < 0) {
             if (c >= 0)
                 H5Gclose(c);
-            mc_seterr(e, "%s: %s is not a file or folder group of an "
-                      "msph-compare archive", r->path, full);
-            return MC_EINPUT;
+            return msph_error_set(e, MSPH_EINPUT, r->path, 0, NULL,
+                                  "%s is not a file or folder group of an "
+                                  "msph-compare archive", full);
         }
         int st;
         if (!strcmp(kind, "folder")) {
             char sub[4200];
             snprintf(sub, sizeof sub, "%s/", full);
             st = sl_push(&r->dirs, full);
-            if (st == MC_OK)
+            if (st == MSPH_OK)
                 st = walk(r, c, sub, depth + 1, e);
         } else {
             st = sl_push(&r->files, full);
         }
         H5Gclose(c);
-        if (st != MC_OK) {
-            if (st == MC_ESYS)
-                mc_seterr(e, "out of memory");
+        if (st != MSPH_OK) {
+            if (st == MSPH_ENOMEM)
+                msph_error_set(e, st, r->path, 0, NULL, "out of memory");
             return st;
         }
     }
-    return MC_OK;
+    return MSPH_OK;
 }
 
-int ar_open(const char *path, ar_reader **rp, mc_error *e)
+int ar_open(const char *path, ar_reader **rp, msph_error *e)
 {
     char fmt[64];
     long xz = 0;
     *rp = NULL;
     ar_reader *r = calloc(1, sizeof *r);
-    if (!r) {
-        mc_seterr(e, "out of memory");
-        return MC_ESYS;
-    }
+    if (!r)
+        return msph_error_set(e, MSPH_ENOMEM, path, 0, NULL, "out of memory");
     snprintf(r->path, sizeof r->path, "%s", path);
     r->file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
     if (r->file < 0) {
-        mc_seterr(e, "%s: cannot open as an HDF5 file", path);
         free(r);
-        return MC_EINPUT;
+        return msph_error_set(e, MSPH_EINPUT, path, 0, NULL,
+                              "cannot open as an HDF5 file");
     }
     if (get_str(r->file, "format", fmt, sizeof fmt) < 0 ||
         strcmp(fmt, AR_FORMAT) != 0 ||
         get_num(r->file, "xz_kind", H5T_NATIVE_LONG, &xz) < 0 ||
         (xz != 4 && xz != 8)) {
-        mc_seterr(e, "%s: not an archive made by msph-compare --pack", path);
         ar_close(r);
-        return MC_EINPUT;
+        return msph_error_set(e, MSPH_EINPUT, path, 0, NULL,
+                              "not an archive made by msph-compare --pack");
     }
     r->xz = (int)xz;
     if (get_str(r->file, "xz_source", r->xz_source, sizeof r->xz_source) < 0)
         snprintf(r->xz_source, sizeof r->xz_source, "archive");
     int st = walk(r, r->file, "", 0, e);
-    if (st != MC_OK) {
+    if (st != MSPH_OK) {
         ar_close(r);
         return st;
     }
     *rp = r;
-    return MC_OK;
+    return MSPH_OK;
 }
 
 int ar_xz(const ar_reader *r, char *source, int sourcesz)
@@ -604,16 +600,15 @@ int ar_xz(const ar_reader *r, char *source, int sourcesz)
 const strlist *ar_names(const ar_reader *r) { return &r->files; }
 
 int ar_load(ar_reader *r, const char *name, int parse, lf_file *f,
-            mc_error *e)
+            msph_error *e)
 {
     char label[8300], kind[32];
     long size = -1;
     memset(f, 0, sizeof *f);
     f->kind = lf_kind_of_name(name);
-    if (sl_find(&r->files, name) < 0) {
-        mc_seterr(e, "%s: no file %s in the archive", r->path, name);
-        return MC_ENOENT;
-    }
+    if (sl_find(&r->files, name) < 0)
+        return msph_error_set(e, MSPH_ENOENT, r->path, 0, NULL,
+                              "no file %s in the archive", name);
     snprintf(label, sizeof label, "%s:%s", r->path, name);
     hid_t g = H5Gopen2(r->file, name, H5P_DEFAULT);
     lf_kind stored;
@@ -622,10 +617,10 @@ int ar_load(ar_reader *r, const char *name, int parse, lf_file *f,
         get_num(g, "size", H5T_NATIVE_LONG, &size) < 0 || size < 0) {
         if (g >= 0)
             H5Gclose(g);
-        mc_seterr(e, "%s: damaged archive entry (kind or size)", label);
-        return MC_EINPUT;
+        return msph_error_set(e, MSPH_EINPUT, label, 0, NULL,
+                              "damaged archive entry (kind or size)");
     }
-    int st = MC_OK;
+    int st = MSPH_OK;
     hsize_t dims[2];
     void *buf = NULL;
     long hh = 0, hl = 0;
@@ -633,8 +628,8 @@ int ar_load(ar_reader *r, const char *name, int parse, lf_file *f,
         if (read_dataset(g, "bytes", 1, H5T_NATIVE_UCHAR, 1, size, dims,
                          &buf) < 0) {
             free(buf);
-            mc_seterr(e, "%s: damaged archive entry (bytes)", label);
-            st = MC_EINPUT;
+            st = msph_error_set(e, MSPH_EINPUT, label, 0, NULL,
+                                "damaged archive entry (bytes)");
         } else {
             f->bytes = buf;
             f->bytes[size] = '\0';
@@ -643,17 +638,17 @@ int ar_load(ar_reader *r, const char *name, int parse, lf_file *f,
                 st = lf_parse(f, label, e);
         }
     } else if (!lf_is_table(stored)) {
-        mc_seterr(e, "%s: damaged archive entry (kind %s)", label, kind);
-        st = MC_EINPUT;
+        st = msph_error_set(e, MSPH_EINPUT, label, 0, NULL,
+                            "damaged archive entry (kind %s)", kind);
     } else if (stored != f->kind) {
-        mc_seterr(e, "%s: the archive holds a %s table where the file name "
-                  "says %s", label, kind, lf_kind_label(f->kind));
-        st = MC_EINPUT;
+        st = msph_error_set(e, MSPH_EINPUT, label, 0, NULL,
+                            "the archive holds a %s table where the file name "
+                            "says %s", kind, lf_kind_label(f->kind));
     } else if (f->kind == LF_DT &&
                (get_num(g, "has_header", H5T_NATIVE_LONG, &hh) < 0 ||
                 get_str(g, "header", f->header, sizeof f->header) < 0)) {
-        mc_seterr(e, "%s: damaged archive entry (DT header)", label);
-        st = MC_EINPUT;
+        st = msph_error_set(e, MSPH_EINPUT, label, 0, NULL,
+                            "damaged archive entry (DT header)");
     } else if ((hl = hh ? (long)strlen(f->header) + 1 : 0) > size ||
                (size - hl) % lf_row_bytes(f->kind) != 0 ||
                read_dataset(g, "data", 2, H5T_NATIVE_DOUBLE, sizeof(double),
@@ -661,30 +656,30 @@ int ar_load(ar_reader *r, const char *name, int parse, lf_file *f,
                             &buf) < 0 ||
                (long)dims[1] != lf_ncols(f->kind)) {
         free(buf);
-        mc_seterr(e, "%s: damaged archive entry (data)", label);
-        st = MC_EINPUT;
+        st = msph_error_set(e, MSPH_EINPUT, label, 0, NULL,
+                            "damaged archive entry (data)");
     } else {
         f->v = buf;
         f->nrows = (long)dims[0];
         f->ncols = (int)dims[1];
         f->has_table = 1;
         f->has_header = hh != 0;
-        mc_error fe;
+        msph_error fe;
         st = lf_format(f, &f->bytes, &f->nbytes, &fe);
-        if (st == MC_OK && f->nbytes != size) {
-            mc_seterr(e, "%s: damaged archive entry (the table gives %ld "
-                      "bytes of text, the archive says %ld)", label,
-                      f->nbytes, size);
-            st = MC_EINPUT;
-        } else if (st != MC_OK) {
-            mc_seterr(e, "%s: %s", label, fe.msg);
-        }
+        if (st == MSPH_OK && f->nbytes != size)
+            st = msph_error_set(e, MSPH_EINPUT, label, 0, NULL,
+                                "damaged archive entry (the table gives %ld "
+                                "bytes of text, the archive says %ld)",
+                                f->nbytes, size);
+        else if (st != MSPH_OK) /* lf_format names no file */
+            msph_error_set(e, st, label, 0, NULL, "%s", fe.msg);
     }
     H5Gclose(g);
     return st;
 }
 
-int ar_describe(ar_reader *r, int i, char *line, int linesz, mc_error *e)
+int ar_describe(ar_reader *r, int i, char *line, int linesz,
+                msph_error *e)
 {
     const char *name = r->files.v[i];
     char kind[32];
@@ -695,8 +690,10 @@ int ar_describe(ar_reader *r, int i, char *line, int linesz, mc_error *e)
         get_num(g, "size", H5T_NATIVE_LONG, &size) < 0) {
         if (g >= 0)
             H5Gclose(g);
-        mc_seterr(e, "%s:%s: damaged archive entry", r->path, name);
-        return MC_EINPUT;
+        char label[8300];
+        snprintf(label, sizeof label, "%s:%s", r->path, name);
+        return msph_error_set(e, MSPH_EINPUT, label, 0, NULL,
+                              "damaged archive entry");
     }
     if (!strcmp(kind, "bytes")) {
         snprintf(line, linesz, "%-32s %-8s %10ld bytes", name, kind, size);
@@ -722,7 +719,7 @@ int ar_describe(ar_reader *r, int i, char *line, int linesz, mc_error *e)
                  xz);
     }
     H5Gclose(g);
-    return MC_OK;
+    return MSPH_OK;
 }
 
 void ar_close(ar_reader *r)
@@ -738,25 +735,24 @@ void ar_close(ar_reader *r)
 
 /* reads every file of a new archive back and checks it against the
  * folder it was made from, byte for byte */
-static int verify(const char *archive, const char *folder, mc_error *e)
+static int verify(const char *archive, const char *folder, msph_error *e)
 {
     ar_reader *r;
     int st = ar_open(archive, &r, e);
-    for (int i = 0; st == MC_OK && i < r->files.n; i++) {
+    for (int i = 0; st == MSPH_OK && i < r->files.n; i++) {
         lf_file f;
         char path[8300], *orig;
         long n;
         snprintf(path, sizeof path, "%s/%s", folder, r->files.v[i]);
         st = ar_load(r, r->files.v[i], 0, &f, e);
-        if (st == MC_OK && util_read_file(path, &orig, &n, e) == MC_OK) {
-            if (n != f.nbytes || memcmp(orig, f.bytes, n) != 0) {
-                mc_seterr(e, "%s: %s does not read back as it was packed",
-                          archive, r->files.v[i]);
-                st = MC_ESYS;
-            }
+        if (st == MSPH_OK && util_read_file(path, &orig, &n, e) == MSPH_OK) {
+            if (n != f.nbytes || memcmp(orig, f.bytes, n) != 0)
+                st = msph_error_set(e, MSPH_EIO, archive, 0, NULL,
+                                    "%s does not read back as it was packed",
+                                    r->files.v[i]);
             free(orig);
-        } else if (st == MC_OK) {
-            st = MC_EINPUT;
+        } else if (st == MSPH_OK) {
+            st = e->status; /* the folder's file cannot be read again */
         }
         lf_free(&f);
     }
@@ -767,27 +763,27 @@ static int verify(const char *archive, const char *folder, mc_error *e)
 /* ------------------------------------------------------------ unpack */
 
 int ar_unpack(const char *archive, const char *folder, int *nfiles,
-              mc_error *e)
+              msph_error *e)
 {
     ar_reader *r;
     *nfiles = 0;
     int st = ar_open(archive, &r, e);
-    if (st != MC_OK)
+    if (st != MSPH_OK)
         return st;
     st = util_mkdirs(folder, e);
-    for (int i = 0; i < r->dirs.n && st == MC_OK; i++) {
+    for (int i = 0; i < r->dirs.n && st == MSPH_OK; i++) {
         char path[8300];
         snprintf(path, sizeof path, "%s/%s", folder, r->dirs.v[i]);
         st = util_mkdirs(path, e);
     }
-    for (int i = 0; i < r->files.n && st == MC_OK; i++) {
+    for (int i = 0; i < r->files.n && st == MSPH_OK; i++) {
         lf_file f;
         char path[8300];
         st = ar_load(r, r->files.v[i], 0, &f, e);
-        if (st == MC_OK) {
+        if (st == MSPH_OK) {
             snprintf(path, sizeof path, "%s/%s", folder, r->files.v[i]);
             st = util_write_file(path, f.bytes, f.nbytes, e);
-            if (st == MC_OK)
+            if (st == MSPH_OK)
                 (*nfiles)++;
         }
         lf_free(&f);

@@ -26,27 +26,28 @@ typedef struct {
  * the folder (lf_folder_xz), else xz_option (4/8), else 4. */
 int ar_pack(const char *folder, const char *archive, int xz_option,
             const strlist *only, const strlist *skip, ar_pack_info *info,
-            mc_error *e);
+            msph_error *e);
 
 /* writes every file of the archive below folder (created if needed) */
 int ar_unpack(const char *archive, const char *folder, int *nfiles,
-              mc_error *e);
+              msph_error *e);
 
 /* 1 if path is an HDF5 file */
 int ar_is_archive(const char *path);
 
 typedef struct ar_reader ar_reader;
 
-int ar_open(const char *path, ar_reader **r, mc_error *e);
+int ar_open(const char *path, ar_reader **r, msph_error *e);
 int ar_xz(const ar_reader *r, char *source, int sourcesz);
 const strlist *ar_names(const ar_reader *r); /* file names, '/'-separated */
 /* loads one file: its text (regenerated for tables) and, for numeric
  * kinds, its values (a numeric file stored as bytes is parsed only when
- * parse is 1).  MC_ENOENT if the archive has no such file. */
+ * parse is 1).  MSPH_ENOENT if the archive has no such file. */
 int ar_load(ar_reader *r, const char *name, int parse, lf_file *f,
-            mc_error *e);
+            msph_error *e);
 /* one line describing file i of ar_names (msph-compare --list) */
-int ar_describe(ar_reader *r, int i, char *line, int linesz, mc_error *e);
+int ar_describe(ar_reader *r, int i, char *line, int linesz,
+                msph_error *e);
 void ar_close(ar_reader *r);
 
 #endif

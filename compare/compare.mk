@@ -13,12 +13,14 @@ CMP_LIBS   = $(shell pkg-config --libs $(CMP_PKGS))
 all: $(BIN)/msph-compare
 msph-compare: $(BIN)/msph-compare
 
-$(BUILD)/compare/%.o: compare/%.c $(CMP_HDR) compare/compare.mk | $(DEPS)
+$(BUILD)/compare/%.o: compare/%.c $(CMP_HDR) compat/io/msph_error.h \
+                      compare/compare.mk | $(DEPS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(CMP_CFLAGS) -Icompare $(IO_INC) -c $< -o $@
 
-# the gfortran layouts come from compat/io/ (one implementation for msph,
-# the generator port and msph-compare)
-$(BIN)/msph-compare: $(CMP_OBJ) $(BUILD)/compat/io/fortran_format.o
+# the gfortran layouts and the error record come from compat/io/ (one
+# implementation for msph, the generator port and msph-compare)
+$(BIN)/msph-compare: $(CMP_OBJ) $(BUILD)/compat/io/fortran_format.o \
+                     $(BUILD)/compat/io/msph_error.o
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -o $@ $^ $(CMP_LIBS) -lm

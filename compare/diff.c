@@ -156,7 +156,7 @@ static void column_stats(diff_col *c, const double *d, const double *ad,
 }
 
 int diff_files(const char *name, const lf_file *ref, const lf_file *test,
-               int xz, const diff_opts *o, diff_result *r, mc_error *e)
+               int xz, const diff_opts *o, diff_result *r, msph_error *e)
 {
     memset(r, 0, sizeof *r);
     snprintf(r->name, sizeof r->name, "%s", name);
@@ -175,7 +175,7 @@ int diff_files(const char *name, const lf_file *ref, const lf_file *test,
             snprintf(r->note, sizeof r->note,
                      "bytes differ from line %ld (REF %ld bytes, TEST %ld)",
                      r->first_line, ref->nbytes, test->nbytes);
-        return MC_OK;
+        return MSPH_OK;
     }
 
     int nc = ref->ncols;
@@ -196,8 +196,8 @@ int diff_files(const char *name, const lf_file *ref, const lf_file *test,
         free(d);
         free(ad);
         free(u);
-        mc_seterr(e, "out of memory comparing %s", name);
-        return MC_ESYS;
+        return msph_error_set(e, MSPH_ENOMEM, NULL, 0, NULL,
+                              "out of memory comparing %s", name);
     }
     long nbad = 0;
     for (int c = 0; c < nc; c++) {
@@ -277,5 +277,5 @@ int diff_files(const char *name, const lf_file *ref, const lf_file *test,
     if (r->in_envelope == 0 && k < ns)
         snprintf(n + k, ns - k, "%snot in the envelope: compared without "
                  "envelope tolerance", k ? "; " : "");
-    return MC_OK;
+    return MSPH_OK;
 }

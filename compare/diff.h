@@ -63,7 +63,7 @@ typedef struct {
 /* compares ref and test (both loaded, numeric kinds parsed) of the file
  * name; xz: 4 or 8, the XZ kind of the reference run. */
 int diff_files(const char *name, const lf_file *ref, const lf_file *test,
-               int xz, const diff_opts *o, diff_result *r, mc_error *e);
+               int xz, const diff_opts *o, diff_result *r, msph_error *e);
 
 /* ULP distance of two floats / doubles (ordered-integer mapping); 0 for
  * equal values and for two NaNs, LONG_MAX for a NaN or an infinity

@@ -33,26 +33,23 @@ static int token(const char **p, const char *end, const char **tok, int *len)
 
 /* a header line "frame COL... (comment)" after its first token */
 static int read_header(const char *path, long line, const char *q,
-                       const char *eol, env_header *h, mc_error *e)
+                       const char *eol, env_header *h, msph_error *e)
 {
     const char *tok;
     int len;
     h->ncols = 0;
     while (token(&q, eol, &tok, &len) && tok[0] != '(') {
-        if (h->ncols == ENV_MAXCOLS || len >= 16) {
-            mc_seterr(e, "%s line %ld: too many or too long column names",
-                      path, line);
-            return MC_EINPUT;
-        }
+        if (h->ncols == ENV_MAXCOLS || len >= 16)
+            return msph_error_set(e, MSPH_EINPUT, path, (int)line, NULL,
+                                  "too many or too long column names");
         memcpy(h->col[h->ncols], tok, len);
         h->col[h->ncols][len] = '\0';
         h->ncols++;
     }
-    if (h->ncols == 0) {
-        mc_seterr(e, "%s line %ld: no column names", path, line);
-        return MC_EINPUT;
-    }
-    return MC_OK;
+    if (h->ncols == 0)
+        return msph_error_set(e, MSPH_EINPUT, path, (int)line, NULL,
+                              "no column names");
+    return MSPH_OK;
 }
 
 static int is_header(const char *tok, int len)
@@ -60,20 +57,22 @@ static int is_header(const char *tok, int len)
     return len == 5 && strncmp(tok, "frame", 5) == 0;
 }
 
-int env_read(const char *path, envelope *env, mc_error *e)
+int env_read(const char *path, envelope *env, msph_error *e)
 {
     char *b;
     long n;
     memset(env, 0, sizeof *env);
     snprintf(env->path, sizeof env->path, "%s", path);
     int st = util_read_file(path, &b, &n, e);
-    if (st != MC_OK)
-        return st == MC_ENOENT ? MC_EINPUT : st;
+    if (st == MSPH_ENOENT) /* a missing envelope is an unusable input */
+        e->status = st = MSPH_EINPUT;
+    if (st != MSPH_OK)
+        return st;
     const char *p = b, *end = b + n;
     long line = 0;
     int cap = 0;
-    st = MC_OK;
-    while (p < end && st == MC_OK) {
+    st = MSPH_OK;
+    while (p < end && st == MSPH_OK) {
         const char *eol = memchr(p, '\n', end - p);
         if (!eol)
             eol = end;
@@ -87,15 +86,15 @@ int env_read(const char *path, envelope *env, mc_error *e)
         int has = token(&q, eol, &tok, &len);
         int header = has && is_header(tok, len);
         if (line == 2 && !header) {
-            mc_seterr(e, "%s line 2: not an envelope header (expected "
-                      "\"frame x z u w rho p ...\")", path);
-            st = MC_EINPUT;
+            st = msph_error_set(e, MSPH_EINPUT, path, 2, NULL,
+                                "not an envelope header (expected \"frame x "
+                                "z u w rho p ...\")");
             break;
         } else if (header) {
             if (env->nheaders == ENV_MAXHEADERS) {
-                mc_seterr(e, "%s line %ld: more than %d header lines", path,
-                          line, ENV_MAXHEADERS);
-                st = MC_EINPUT;
+                st = msph_error_set(e, MSPH_EINPUT, path, (int)line, NULL,
+                                    "more than %d header lines",
+                                    ENV_MAXHEADERS);
                 break;
             }
             st = read_header(path, line, q, eol, &env->headers[env->nheaders],
@@ -106,8 +105,8 @@ int env_read(const char *path, envelope *env, mc_error *e)
                 cap = cap ? 2 * cap : 64;
                 env_row *r = realloc(env->rows, (long)cap * (long)sizeof *r);
                 if (!r) {
-                    mc_seterr(e, "%s: out of memory", path);
-                    st = MC_ESYS;
+                    st = msph_error_set(e, MSPH_ENOMEM, path, 0, NULL,
+                                        "out of memory");
                     break;
                 }
                 env->rows = r;
@@ -115,8 +114,8 @@ int env_read(const char *path, envelope *env, mc_error *e)
             env_row *r = &env->rows[env->nrows];
             const env_header *h = &env->headers[env->nheaders - 1];
             if (len >= (int)sizeof r->frame) {
-                mc_seterr(e, "%s line %ld: frame name too long", path, line);
-                st = MC_EINPUT;
+                st = msph_error_set(e, MSPH_EINPUT, path, (int)line, NULL,
+                                    "frame name too long");
                 break;
             }
             memcpy(r->frame, tok, len);
@@ -124,32 +123,30 @@ int env_read(const char *path, envelope *env, mc_error *e)
             r->header = env->nheaders - 1;
             for (int c = 0; c < h->ncols; c++) {
                 if (!token(&q, eol, &tok, &len)) {
-                    mc_seterr(e, "%s line %ld: %d values where the header "
-                              "names %d", path, line, c, h->ncols);
-                    st = MC_EINPUT;
+                    st = msph_error_set(e, MSPH_EINPUT, path, (int)line, NULL,
+                                        "%d values where the header names %d",
+                                        c, h->ncols);
                     break;
                 }
                 if (lf_parse_number(tok, len, &r->v[c]) != 0 ||
                     !(r->v[c] >= 0) || isinf(r->v[c])) {
                     char qt[200];
                     util_quote(tok, len, qt, sizeof qt);
-                    mc_seterr(e, "%s line %ld: %s is not a non-negative "
-                              "number", path, line, qt);
-                    st = MC_EINPUT;
+                    st = msph_error_set(e, MSPH_EINPUT, path, (int)line, NULL,
+                                        "%s is not a non-negative number", qt);
                     break;
                 }
             }
-            if (st == MC_OK)
+            if (st == MSPH_OK)
                 env->nrows++;
         }
         p = eol + 1;
     }
     free(b);
-    if (st == MC_OK && line < 2) {
-        mc_seterr(e, "%s: not an envelope file (no header line)", path);
-        st = MC_EINPUT;
-    }
-    if (st != MC_OK)
+    if (st == MSPH_OK && line < 2)
+        st = msph_error_set(e, MSPH_EINPUT, path, 0, NULL,
+                            "not an envelope file (no header line)");
+    if (st != MSPH_OK)
         env_free(env);
     return st;
 }

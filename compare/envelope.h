@@ -33,7 +33,7 @@ typedef struct {
     env_row *rows;
 } envelope;
 
-int env_read(const char *path, envelope *env, mc_error *e);
+int env_read(const char *path, envelope *env, msph_error *e);
 const env_row *env_find(const envelope *env, const char *frame);
 /* index of column name in the header of row r, or -1 */
 int env_column(const envelope *env, const env_row *r, const char *name);

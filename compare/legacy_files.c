@@ -362,12 +362,12 @@ static int next_token(const char **p, const char *end, const char **tok,
 }
 
 static int bad_number(const char *label, long line, const char *tok, int len,
-                      mc_error *e)
+                      msph_error *e)
 {
     char q[200];
     util_quote(tok, len, q, sizeof q);
-    mc_seterr(e, "%s line %ld: %s is not a number", label, line, q);
-    return MC_EINPUT;
+    return msph_error_set(e, MSPH_EINPUT, label, (int)line, NULL,
+                          "%s is not a number", q);
 }
 
 /* a row in the production layout: the line is exactly the row's width
@@ -393,7 +393,7 @@ static int parse_fields(lf_kind k, const char *p, const char *eol,
     return 0;
 }
 
-int lf_parse(lf_file *f, const char *label, mc_error *e)
+int lf_parse(lf_file *f, const char *label, msph_error *e)
 {
     lf_kind k = f->kind;
     int ncols = lf_ncols(k);
@@ -406,23 +406,19 @@ int lf_parse(lf_file *f, const char *label, mc_error *e)
     f->ncols = ncols;
     free(f->v);
     f->v = NULL;
-    if (ncols == 0) {
-        mc_seterr(e, "%s: not a numeric legacy file", label);
-        return MC_EINPUT;
-    }
+    if (ncols == 0)
+        return msph_error_set(e, MSPH_EINPUT, label, 0, NULL,
+                              "not a numeric legacy file");
     for (const char *s = b; s < end; s++)
         nlines += (*s == '\n');
-    if (f->nbytes > 0 && end[-1] != '\n') {
-        mc_seterr(e, "%s line %ld: incomplete last line (the file ends "
-                  "without an end of line)", label, nlines + 1);
-        return MC_EINPUT;
-    }
+    if (f->nbytes > 0 && end[-1] != '\n')
+        return msph_error_set(e, MSPH_EINPUT, label, (int)(nlines + 1), NULL,
+                              "incomplete last line (the file ends without "
+                              "an end of line)");
     long cap = (k == LF_INDAT) ? f->nbytes / 2 + 1 : nlines + 1;
     f->v = malloc((long)sizeof(double) * cap * ncols);
-    if (!f->v) {
-        mc_seterr(e, "%s: out of memory", label);
-        return MC_ESYS;
-    }
+    if (!f->v)
+        return msph_error_set(e, MSPH_ENOMEM, label, 0, NULL, "out of memory");
     long line = 0, row = 0;
     const char *p = b;
     while (p < end) {
@@ -435,10 +431,9 @@ int lf_parse(lf_file *f, const char *label, mc_error *e)
             const char *q2 = p;
             if (next_token(&q2, eol, &tok, &len) &&
                 lf_parse_number(tok, len, &dummy) != 0) {
-                if (eol - p >= LF_HEADER_MAX) {
-                    mc_seterr(e, "%s line 1: header line too long", label);
-                    return MC_EINPUT;
-                }
+                if (eol - p >= LF_HEADER_MAX)
+                    return msph_error_set(e, MSPH_EINPUT, label, 1, NULL,
+                                          "header line too long");
                 memcpy(f->header, p, eol - p);
                 f->header[eol - p] = '\0';
                 f->has_header = 1;
@@ -461,31 +456,28 @@ int lf_parse(lf_file *f, const char *label, mc_error *e)
                         return bad_number(label, line, tok, len, e);
                     c++;
                 }
-                if (c != ncols) {
-                    mc_seterr(e, "%s line %ld: %d number%s where a %s file "
-                              "has %d per line", label, line, c,
-                              c == 1 ? "" : "s", lf_kind_label(k), ncols);
-                    return MC_EINPUT;
-                }
+                if (c != ncols)
+                    return msph_error_set(e, MSPH_EINPUT, label, (int)line,
+                                          NULL, "%d number%s where a %s file "
+                                          "has %d per line", c,
+                                          c == 1 ? "" : "s", lf_kind_label(k),
+                                          ncols);
             }
             for (int c = 0; c < ncols; c++)
                 if (lf_column_type(k, c) == LF_COL_INT &&
-                    !(isfinite(v[c]) && v[c] == floor(v[c]))) {
-                    mc_seterr(e, "%s line %ld: %.9g in column %s is not an "
-                              "integer", label, line, v[c], lf_column(k, c));
-                    return MC_EINPUT;
-                }
+                    !(isfinite(v[c]) && v[c] == floor(v[c])))
+                    return msph_error_set(e, MSPH_EINPUT, label, (int)line,
+                                          NULL, "%.9g in column %s is not an "
+                                          "integer", v[c], lf_column(k, c));
             row++;
         }
         p = eol + 1;
     }
-    if (k == LF_INDAT && row == 0) {
-        mc_seterr(e, "%s: no values", label);
-        return MC_EINPUT;
-    }
+    if (k == LF_INDAT && row == 0)
+        return msph_error_set(e, MSPH_EINPUT, label, 0, NULL, "no values");
     f->nrows = row;
     f->has_table = 1;
-    return MC_OK;
+    return MSPH_OK;
 }
 
 long lf_row_bytes(lf_kind k)
@@ -501,27 +493,23 @@ long lf_row_bytes(lf_kind k)
     return d->ncols > 0 ? n : 0;
 }
 
-int lf_format(const lf_file *f, char **bytes, long *n, mc_error *e)
+int lf_format(const lf_file *f, char **bytes, long *n, msph_error *e)
 {
     lf_kind k = f->kind;
     const kinddef *d = kind_def(k);
     long per_line = lf_row_bytes(k);
-    if (per_line == 0) {
-        mc_seterr(e, "no text writer for %s files", lf_kind_label(k));
-        return MC_EINPUT;
-    }
-    if (f->ncols != lf_ncols(k)) {
-        mc_seterr(e, "%s table with %d columns instead of %d",
-                  lf_kind_label(k), f->ncols, lf_ncols(k));
-        return MC_EINPUT;
-    }
+    if (per_line == 0)
+        return msph_error_set(e, MSPH_EINPUT, NULL, 0, NULL,
+                              "no text writer for %s files", lf_kind_label(k));
+    if (f->ncols != lf_ncols(k))
+        return msph_error_set(e, MSPH_EINPUT, NULL, 0, NULL,
+                              "%s table with %d columns instead of %d",
+                              lf_kind_label(k), f->ncols, lf_ncols(k));
     long hl = f->has_header ? (long)strlen(f->header) + 1 : 0;
     long size = hl + per_line * f->nrows;
     char *out = malloc(size + 1);
-    if (!out) {
-        mc_seterr(e, "out of memory");
-        return MC_ESYS;
-    }
+    if (!out)
+        return msph_error_set(e, MSPH_ENOMEM, NULL, 0, NULL, "out of memory");
     char *o = out;
     if (hl) {
         memcpy(o, f->header, hl - 1);
@@ -535,9 +523,9 @@ int lf_format(const lf_file *f, char **bytes, long *n, mc_error *e)
             int w = fld_width(d->cols[c].field);
             if (fmt_field(d->cols[c].field, v[c], fld) != 0) {
                 free(out);
-                mc_seterr(e, "row %ld: %s = %g is not an I%d integer", r + 1,
-                          d->cols[c].name, v[c], w);
-                return MC_EINPUT;
+                return msph_error_set(e, MSPH_EINPUT, NULL, 0, NULL,
+                                      "row %ld: %s = %g is not an I%d integer",
+                                      r + 1, d->cols[c].name, v[c], w);
             }
             memcpy(o, fld, w);
             o += w;
@@ -547,7 +535,7 @@ int lf_format(const lf_file *f, char **bytes, long *n, mc_error *e)
     *o = '\0';
     *bytes = out;
     *n = size;
-    return MC_OK;
+    return MSPH_OK;
 }
 
 void lf_free(lf_file *f)
@@ -580,9 +568,9 @@ int lf_folder_xz(const char *dir, int *xz, char *source, int sourcesz)
     char path[4200], tok[32];
     char *b;
     long n;
-    mc_error e;
+    msph_error e;
     snprintf(path, sizeof path, "%s/precision_kind.2D", dir);
-    if (util_read_file(path, &b, &n, &e) == MC_OK) {
+    if (util_read_file(path, &b, &n, &e) == MSPH_OK) {
         first_token(b, b + n, tok, sizeof tok);
         free(b);
         if (!strcmp(tok, "4") || !strcmp(tok, "8")) {
@@ -592,7 +580,7 @@ int lf_folder_xz(const char *dir, int *xz, char *source, int sourcesz)
         }
     }
     snprintf(path, sizeof path, "%s/deck.txt", dir);
-    if (util_read_file(path, &b, &n, &e) == MC_OK) {
+    if (util_read_file(path, &b, &n, &e) == MSPH_OK) {
         const char *last = NULL, *p = b, *end = b + n;
         while (p < end) {
             const char *eol = memchr(p, '\n', end - p);

@@ -55,12 +55,14 @@ const char *lf_row_format(lf_kind k);        /* "7E16.8", ... (archive attribute
 void lf_order_key(const char *name, int *group, long *num);
 
 /* parses f->bytes according to f->kind into the table; label names the
- * file in messages ("LABEL line N: ...").  MC_EINPUT on malformed text. */
-int lf_parse(lf_file *f, const char *label, mc_error *e);
+ * file in the error record (its file, with the line where there is one:
+ * "LABEL line N: ...").  MSPH_EINPUT on malformed text. */
+int lf_parse(lf_file *f, const char *label, msph_error *e);
 
 /* writes the text of a table (f->kind, v, nrows, ncols, header) into a
- * new buffer; MC_EINPUT when a value cannot be written in the layout. */
-int lf_format(const lf_file *f, char **bytes, long *n, mc_error *e);
+ * new buffer; MSPH_EINPUT when a value cannot be written in the layout
+ * (the record names no file: the caller knows it). */
+int lf_format(const lf_file *f, char **bytes, long *n, msph_error *e);
 
 /* characters per row written by lf_format (0 for kinds without a writer) */
 long lf_row_bytes(lf_kind k);

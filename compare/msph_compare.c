@@ -4,7 +4,10 @@
  *   msph-compare --pack FOLDER ARCHIVE   store a folder in an HDF5 archive
  *   msph-compare --unpack ARCHIVE FOLDER give its files back, byte for byte
  *   msph-compare --list ARCHIVE          what an archive holds
- * Exit status: 0 agree, 1 differ, 2 an input cannot be used. */
+ * Exit status: 0 agree, 1 differ, 2 an input cannot be used (CMP_AGREE,
+ * CMP_DIFFER, CMP_UNUSABLE of report.h).  The modules return an msph_error
+ * status and fill the record (compat/io/msph_error.h); this file alone
+ * prints the records and turns statuses into exit statuses. */
 #define _POSIX_C_SOURCE 200809L
 
 #include <hdf5.h>
@@ -72,7 +75,34 @@ static int bad_usage(const char *fmt, const char *arg)
     fprintf(stderr, fmt, arg);
     fprintf(stderr, "\n");
     usage(stderr);
-    return 2;
+    return CMP_UNUSABLE;
+}
+
+/* the exit status of --pack, --unpack and --list for a module's status:
+ * every error, whatever its kind, is "an input cannot be used" */
+static int exit_status(int st)
+{
+    switch (st) {
+    case MSPH_OK:
+        return CMP_AGREE;
+    case MSPH_EINPUT:
+    case MSPH_ESCOPE:
+    case MSPH_ELIMIT:
+    case MSPH_EIO:
+    case MSPH_ENOMEM:
+    case MSPH_ERUN:
+    case MSPH_ENOENT:
+    default:
+        return CMP_UNUSABLE;
+    }
+}
+
+/* "msph-compare: FILE line N: MSG" on standard error */
+static void print_error(const msph_error *e)
+{
+    char line[1200];
+    msph_error_format(e, "msph-compare", line, sizeof line);
+    fprintf(stderr, "%s\n", line);
 }
 
 static int parse_double(const char *s, double *v)
@@ -187,7 +217,7 @@ static int parse_args(int argc, char **argv, options *o)
             o->xz = v[0] - '0';
             i++;
         } else if (!strcmp(a, "--only") || !strcmp(a, "--skip")) {
-            if (sl_push(a[2] == 'o' ? &o->only : &o->skip, v) != MC_OK)
+            if (sl_push(a[2] == 'o' ? &o->only : &o->skip, v) != MSPH_OK)
                 return bad_usage("out of memory (%s)", a);
             i++;
         } else if (a[0] == '-' && a[1]) {
@@ -222,61 +252,67 @@ static long file_size(const char *path)
 static int do_pack(const options *o)
 {
     ar_pack_info info;
-    mc_error e = {{0}};
+    msph_error e = {0};
     int st = ar_pack(o->arg1, o->arg2, o->xz, &o->only, &o->skip, &info, &e);
     for (int i = 0; i < info.notes.n; i++)
         fprintf(stderr, "msph-compare: note: %s\n", info.notes.v[i]);
     sl_free(&info.notes);
-    if (st != MC_OK) {
-        fprintf(stderr, "msph-compare: %s\n", e.msg);
-        printf("ERROR (--pack): %s\n", e.msg);
-        return 2;
+    if (st != MSPH_OK) {
+        char text[1200];
+        msph_error_text(&e, text, sizeof text);
+        print_error(&e);
+        printf("ERROR (--pack): %s\n", text);
+        return exit_status(st);
     }
     printf("packed %s: %d files (%d as tables), %ld bytes of text -> %s: "
            "%ld bytes, xz %d from %s\n",
            o->arg1, info.nfiles, info.ntables, info.text_bytes, o->arg2,
            file_size(o->arg2), info.xz, info.xz_source);
-    return 0;
+    return exit_status(MSPH_OK);
 }
 
 static int do_unpack(const options *o)
 {
-    mc_error e = {{0}};
+    msph_error e = {0};
     int n;
-    if (ar_unpack(o->arg1, o->arg2, &n, &e) != MC_OK) {
-        fprintf(stderr, "msph-compare: %s\n", e.msg);
-        printf("ERROR (--unpack): %s\n", e.msg);
-        return 2;
+    int st = ar_unpack(o->arg1, o->arg2, &n, &e);
+    if (st != MSPH_OK) {
+        char text[1200];
+        msph_error_text(&e, text, sizeof text);
+        print_error(&e);
+        printf("ERROR (--unpack): %s\n", text);
+        return exit_status(st);
     }
     printf("unpacked %s: %d files -> %s\n", o->arg1, n, o->arg2);
-    return 0;
+    return exit_status(MSPH_OK);
 }
 
 static int do_list(const options *o)
 {
-    mc_error e = {{0}};
+    msph_error e = {0};
     ar_reader *r;
-    if (ar_open(o->arg1, &r, &e) != MC_OK) {
-        fprintf(stderr, "msph-compare: %s\n", e.msg);
-        printf("ERROR (--list): %s\n", e.msg);
-        return 2;
+    int st = ar_open(o->arg1, &r, &e);
+    if (st != MSPH_OK) {
+        char text[1200];
+        msph_error_text(&e, text, sizeof text);
+        print_error(&e);
+        printf("ERROR (--list): %s\n", text);
+        return exit_status(st);
     }
     char src[64];
     int xz = ar_xz(r, src, sizeof src);
     printf("%s: %d files, xz_kind %d (from %s)\n", o->arg1, ar_names(r)->n, xz,
            src);
-    int st = 0;
-    for (int i = 0; i < ar_names(r)->n; i++) {
+    for (int i = 0; i < ar_names(r)->n && st == MSPH_OK; i++) {
         char line[8400];
-        if (ar_describe(r, i, line, sizeof line, &e) != MC_OK) {
-            fprintf(stderr, "msph-compare: %s\n", e.msg);
-            st = 2;
-            break;
-        }
-        printf("%s\n", line);
+        st = ar_describe(r, i, line, sizeof line, &e);
+        if (st != MSPH_OK)
+            print_error(&e);
+        else
+            printf("%s\n", line);
     }
     ar_close(r);
-    return st;
+    return exit_status(st);
 }
 
 static void emit(const options *o, const report *rp)
@@ -287,6 +323,8 @@ static void emit(const options *o, const report *rp)
         report_text(stdout, rp);
 }
 
+/* nothing is compared: msg (the text of an error record, or a message of
+ * this file) on standard error and in the report */
 static int fatal(const options *o, report *rp, const char *msg)
 {
     char line[2048];
@@ -296,28 +334,39 @@ static int fatal(const options *o, report *rp, const char *msg)
     return report_verdict(rp, line, sizeof line);
 }
 
+static int fatal_error(const options *o, report *rp, const msph_error *e)
+{
+    char text[1200];
+    msph_error_text(e, text, sizeof text);
+    return fatal(o, rp, text);
+}
+
+/* a status of src_load that ends the comparison (the other errors make
+ * one file unusable and the others are still compared) */
+static int stops_comparing(int st) { return st == MSPH_ENOMEM; }
+
 static int do_compare(options *o)
 {
     source ref, test;
     envelope env;
-    mc_error e = {{0}};
+    msph_error e = {0};
     report rp = {.mode = o->mode, .verbose = o->verbose, .notes = ""};
     char notes[512] = "";
     int status;
 
     if (o->envelope) {
-        if (env_read(o->envelope, &env, &e) != MC_OK)
-            return fatal(o, &rp, e.msg);
+        if (env_read(o->envelope, &env, &e) != MSPH_OK)
+            return fatal_error(o, &rp, &e);
         o->d.env = &env;
     }
-    if (src_open(o->arg1, o->xz, &ref, &e) != MC_OK) {
-        status = fatal(o, &rp, e.msg);
+    if (src_open(o->arg1, o->xz, &ref, &e) != MSPH_OK) {
+        status = fatal_error(o, &rp, &e);
         goto out_env;
     }
     rp.ref = &ref;
     rp.xz = ref.xz;
-    if (src_open(o->arg2, o->xz, &test, &e) != MC_OK) {
-        status = fatal(o, &rp, e.msg);
+    if (src_open(o->arg2, o->xz, &test, &e) != MSPH_OK) {
+        status = fatal_error(o, &rp, &e);
         goto out_ref;
     }
     rp.test = &test;
@@ -365,44 +414,49 @@ static int do_compare(options *o)
         const char *name = names.v[i];
         diff_result *r = &res[i];
         lf_file a, b;
-        mc_error ea = {{0}}, eb = {{0}};
+        msph_error ea = {0}, eb = {0};
         int sa = src_load(&ref, name, &a, &ea);
-        int sb = sa == MC_ESYS ? MC_ESYS : src_load(&test, name, &b, &eb);
-        if (sa == MC_ESYS || sb == MC_ESYS) {
+        int sb = stops_comparing(sa) ? sa : src_load(&test, name, &b, &eb);
+        if (stops_comparing(sa) || stops_comparing(sb)) {
             lf_free(&a);
-            if (sa != MC_ESYS)
+            if (!stops_comparing(sa))
                 lf_free(&b);
             free(res);
-            status = fatal(o, &rp, sa == MC_ESYS ? ea.msg : eb.msg);
+            status = fatal_error(o, &rp, stops_comparing(sa) ? &ea : &eb);
             goto out_names;
         }
-        if (sa == MC_OK && sb == MC_OK) {
-            if (diff_files(name, &a, &b, ref.xz, &o->d, r, &e) != MC_OK) {
+        if (sa == MSPH_OK && sb == MSPH_OK) {
+            if (diff_files(name, &a, &b, ref.xz, &o->d, r, &e) != MSPH_OK) {
                 lf_free(&a);
                 lf_free(&b);
                 free(res);
-                status = fatal(o, &rp, e.msg);
+                status = fatal_error(o, &rp, &e);
                 goto out_names;
             }
         } else {
             snprintf(r->name, sizeof r->name, "%s", name);
             r->kind = lf_kind_of_name(name);
-            if (sa == MC_OK && sb == MC_ENOENT) {
+            if (sa == MSPH_OK && sb == MSPH_ENOENT) {
                 r->status = FD_MISSING;
             } else {
+                char ta[1200] = "", tb[1200] = "";
+                if (sa != MSPH_OK)
+                    msph_error_text(&ea, ta, sizeof ta);
+                if (sb != MSPH_OK)
+                    msph_error_text(&eb, tb, sizeof tb);
                 r->status = FD_ERROR;
-                if (sa != MC_OK)
-                    fprintf(stderr, "msph-compare: %s\n", ea.msg);
-                if (sb != MC_OK && sb != MC_ENOENT &&
-                    (sa == MC_OK || strcmp(ea.msg, eb.msg) != 0))
-                    fprintf(stderr, "msph-compare: %s\n", eb.msg);
-                int both = sa != MC_OK && sb != MC_OK &&
-                           strcmp(ea.msg, eb.msg) != 0;
+                if (sa != MSPH_OK)
+                    print_error(&ea);
+                if (sb != MSPH_OK && sb != MSPH_ENOENT &&
+                    (sa == MSPH_OK || strcmp(ta, tb) != 0))
+                    print_error(&eb);
+                int both = sa != MSPH_OK && sb != MSPH_OK &&
+                           strcmp(ta, tb) != 0;
                 snprintf(r->error, sizeof r->error, "%.590s%s%.590s",
-                         sa != MC_OK ? ea.msg : "", both ? "; " : "",
-                         sb == MC_ENOENT ? "missing in TEST"
-                         : (sb != MC_OK && (sa == MC_OK || both)) ? eb.msg
-                                                                  : "");
+                         sa != MSPH_OK ? ta : "", both ? "; " : "",
+                         sb == MSPH_ENOENT ? "missing in TEST"
+                         : (sb != MSPH_OK && (sa == MSPH_OK || both)) ? tb
+                                                                      : "");
             }
         }
         lf_free(&a);

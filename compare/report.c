@@ -30,7 +30,7 @@ int report_verdict(const report *rp, char *line, int linesz)
     int fd = first_difference(rp);
     if (rp->fatal) {
         snprintf(line, linesz, "ERROR (%s): %s", rp->mode, rp->fatal);
-        return 2;
+        return CMP_UNUSABLE;
     }
     if (nerr) {
         int k = snprintf(line, linesz, "ERROR (%s): %d of %d files cannot be "
@@ -39,16 +39,16 @@ int report_verdict(const report *rp, char *line, int linesz)
         if (ndiff && k < linesz)
             snprintf(line + k, linesz - k, "; %d differ, first %s", ndiff,
                      rp->res[fd].name);
-        return 2;
+        return CMP_UNUSABLE;
     }
     if (ndiff) {
         snprintf(line, linesz, "DIFFER (%s): %d of %d files differ, first %s",
                  rp->mode, ndiff, rp->nres, rp->res[fd].name);
-        return 1;
+        return CMP_DIFFER;
     }
     snprintf(line, linesz, "AGREE (%s): %d file%s compared", rp->mode,
              rp->nres, rp->nres == 1 ? "" : "s");
-    return 0;
+    return CMP_AGREE;
 }
 
 static const char *status_word(diff_status s)

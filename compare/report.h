@@ -22,7 +22,17 @@ typedef struct {
     int verbose;             /* column tables for every numeric file */
 } report;
 
-/* the verdict line; returns the exit status 0 / 1 / 2 */
+/* msph-compare's exit statuses, a documented contract (docs/compare.md
+ * "Exit status") */
+enum {
+    CMP_AGREE = 0,   /* everything compared agrees */
+    CMP_DIFFER = 1,  /* something differs */
+    CMP_UNUSABLE = 2 /* an input cannot be used, bad options, a failed
+                      * --pack / --unpack / --list */
+};
+
+/* the verdict line; returns the exit status CMP_AGREE / CMP_DIFFER /
+ * CMP_UNUSABLE */
 int report_verdict(const report *rp, char *line, int linesz);
 void report_text(FILE *out, const report *rp);
 void report_json(FILE *out, const report *rp);

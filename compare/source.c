@@ -36,26 +36,24 @@ const char *src_type_label(src_type t)
     }
 }
 
-int src_open(const char *path, int xz_option, source *s, mc_error *e)
+int src_open(const char *path, int xz_option, source *s, msph_error *e)
 {
     memset(s, 0, sizeof *s);
     snprintf(s->path, sizeof s->path, "%s", path);
     int t = util_path_type(path);
-    int st = MC_OK;
-    if (t == 0) {
-        mc_seterr(e, "%s: no such file or folder", path);
-        return MC_EINPUT;
-    }
-    if (t < 0) {
-        mc_seterr(e, "%s: neither a regular file nor a folder", path);
-        return MC_EINPUT;
-    }
+    int st = MSPH_OK;
+    if (t == 0)
+        return msph_error_set(e, MSPH_EINPUT, path, 0, NULL,
+                              "no such file or folder");
+    if (t < 0)
+        return msph_error_set(e, MSPH_EINPUT, path, 0, NULL,
+                              "neither a regular file nor a folder");
     if (t == 1) {
         s->type = SRC_FOLDER;
         snprintf(s->dir, sizeof s->dir, "%s", path);
         strlist tree = {0};
         st = util_list_tree(path, &tree, e);
-        for (int i = 0; i < tree.n && st == MC_OK; i++) {
+        for (int i = 0; i < tree.n && st == MSPH_OK; i++) {
             long n = (long)strlen(tree.v[i]);
             if (tree.v[i][n - 1] != '/')
                 st = sl_push(&s->names, tree.v[i]);
@@ -64,9 +62,9 @@ int src_open(const char *path, int xz_option, source *s, mc_error *e)
     } else if (ar_is_archive(path)) {
         s->type = SRC_ARCHIVE;
         st = ar_open(path, &s->ar, e);
-        if (st == MC_OK) {
+        if (st == MSPH_OK) {
             const strlist *nm = ar_names(s->ar);
-            for (int i = 0; i < nm->n && st == MC_OK; i++)
+            for (int i = 0; i < nm->n && st == MSPH_OK; i++)
                 st = sl_push(&s->names, nm->v[i]);
             s->xz = ar_xz(s->ar, s->xz_source, sizeof s->xz_source);
         }
@@ -82,9 +80,9 @@ int src_open(const char *path, int xz_option, source *s, mc_error *e)
             snprintf(s->dir, sizeof s->dir, "/");
         st = sl_push(&s->names, util_basename(path));
     }
-    if (st == MC_ESYS && !e->msg[0])
-        mc_seterr(e, "out of memory");
-    if (st != MC_OK) {
+    if (st == MSPH_ENOMEM && e->status == MSPH_OK)
+        msph_error_set(e, st, path, 0, NULL, "out of memory");
+    if (st != MSPH_OK) {
         src_close(s);
         return st;
     }
@@ -95,10 +93,10 @@ int src_open(const char *path, int xz_option, source *s, mc_error *e)
                  xz_option ? "--xz" : "default");
     }
     src_sort(&s->names);
-    return MC_OK;
+    return MSPH_OK;
 }
 
-int src_load(source *s, const char *name, lf_file *f, mc_error *e)
+int src_load(source *s, const char *name, lf_file *f, msph_error *e)
 {
     char path[8300];
     memset(f, 0, sizeof *f);
@@ -110,7 +108,7 @@ int src_load(source *s, const char *name, lf_file *f, mc_error *e)
         snprintf(path, sizeof path, "%s/%s", s->path, name);
     f->kind = lf_kind_of_name(name);
     int st = util_read_file(path, &f->bytes, &f->nbytes, e);
-    if (st == MC_OK && lf_is_numeric(f->kind))
+    if (st == MSPH_OK && lf_is_numeric(f->kind))
         st = lf_parse(f, path, e);
     return st;
 }

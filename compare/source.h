@@ -22,13 +22,15 @@ typedef struct {
 } source;
 
 /* xz_option: the --xz value (0 when not given), used when the input does
- * not tell.  MC_EINPUT when the path cannot be used. */
-int src_open(const char *path, int xz_option, source *s, mc_error *e);
+ * not tell.  MSPH_EINPUT (or MSPH_EIO, MSPH_ENOMEM) when the path cannot
+ * be used. */
+int src_open(const char *path, int xz_option, source *s, msph_error *e);
 
 /* loads the file name (for a single-file source: that file, whatever name
- * says; name gives the kind).  Numeric kinds are parsed.  MC_ENOENT when
- * the source has no such file, MC_EINPUT when it cannot be used. */
-int src_load(source *s, const char *name, lf_file *f, mc_error *e);
+ * says; name gives the kind).  Numeric kinds are parsed.  MSPH_ENOENT when
+ * the source has no such file, MSPH_EINPUT or MSPH_EIO when it cannot be
+ * used, MSPH_ENOMEM when memory runs out. */
+int src_load(source *s, const char *name, lf_file *f, msph_error *e);
 
 const char *src_type_label(src_type t);
 void src_sort(strlist *names);   /* step order, see lf_order_key */

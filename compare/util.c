@@ -1,5 +1,5 @@
-/* util.c -- error messages, string lists and file-system helpers for the
- * compare/ modules (see util.h; docs/compare.md). */
+/* util.c -- string lists and file-system helpers for the compare/ modules
+ * and msph-validate (see util.h; docs/compare.md). */
 #define _POSIX_C_SOURCE 200809L
 
 #include "util.h"
@@ -7,20 +7,9 @@
 #include <dirent.h>
 #include <errno.h>
 #include <fnmatch.h>
-#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-
-void mc_seterr(mc_error *e, const char *fmt, ...)
-{
-    va_list ap;
-    if (!e)
-        return;
-    va_start(ap, fmt);
-    vsnprintf(e->msg, sizeof e->msg, fmt, ap);
-    va_end(ap);
-}
 
 int sl_push(strlist *l, const char *s)
 {
@@ -28,15 +17,15 @@ int sl_push(strlist *l, const char *s)
         int cap = l->cap ? 2 * l->cap : 32;
         char **v = realloc(l->v, (long)cap * (long)sizeof *v);
         if (!v)
-            return MC_ESYS;
+            return MSPH_ENOMEM;
         l->v = v;
         l->cap = cap;
     }
     l->v[l->n] = strdup(s);
     if (!l->v[l->n])
-        return MC_ESYS;
+        return MSPH_ENOMEM;
     l->n++;
-    return MC_OK;
+    return MSPH_OK;
 }
 
 int sl_find(const strlist *l, const char *s)
@@ -56,30 +45,30 @@ void sl_free(strlist *l)
     l->n = l->cap = 0;
 }
 
-int util_read_file(const char *path, char **bytes, long *n, mc_error *e)
+int util_read_file(const char *path, char **bytes, long *n, msph_error *e)
 {
     struct stat st;
     *bytes = NULL;
     *n = 0;
     if (stat(path, &st) != 0) {
-        mc_seterr(e, "%s: %s", path, strerror(errno));
-        return (errno == ENOENT || errno == ENOTDIR) ? MC_ENOENT : MC_EINPUT;
+        int err = errno;
+        return msph_error_set(e,
+                              (err == ENOENT || err == ENOTDIR) ? MSPH_ENOENT
+                                                                : MSPH_EIO,
+                              path, 0, NULL, "%s", strerror(err));
     }
-    if (!S_ISREG(st.st_mode)) {
-        mc_seterr(e, "%s: not a regular file", path);
-        return MC_EINPUT;
-    }
+    if (!S_ISREG(st.st_mode))
+        return msph_error_set(e, MSPH_EINPUT, path, 0, NULL,
+                              "not a regular file");
     FILE *f = fopen(path, "rb");
-    if (!f) {
-        mc_seterr(e, "%s: %s", path, strerror(errno));
-        return MC_EINPUT;
-    }
+    if (!f)
+        return msph_error_set(e, MSPH_EIO, path, 0, NULL, "%s",
+                              strerror(errno));
     long cap = (long)st.st_size + 1, len = 0;
     char *b = malloc(cap);
     if (!b) {
         fclose(f);
-        mc_seterr(e, "%s: out of memory", path);
-        return MC_ESYS;
+        return msph_error_set(e, MSPH_ENOMEM, path, 0, NULL, "out of memory");
     }
     for (;;) {
         if (len + 1 >= cap) {
@@ -87,8 +76,8 @@ int util_read_file(const char *path, char **bytes, long *n, mc_error *e)
             if (!nb) {
                 free(b);
                 fclose(f);
-                mc_seterr(e, "%s: out of memory", path);
-                return MC_ESYS;
+                return msph_error_set(e, MSPH_ENOMEM, path, 0, NULL,
+                                      "out of memory");
             }
             b = nb;
             cap *= 2;
@@ -102,29 +91,26 @@ int util_read_file(const char *path, char **bytes, long *n, mc_error *e)
     fclose(f);
     if (bad) {
         free(b);
-        mc_seterr(e, "%s: read error", path);
-        return MC_EINPUT;
+        return msph_error_set(e, MSPH_EIO, path, 0, NULL, "read error");
     }
     b[len] = '\0';
     *bytes = b;
     *n = len;
-    return MC_OK;
+    return MSPH_OK;
 }
 
-int util_write_file(const char *path, const char *bytes, long n, mc_error *e)
+int util_write_file(const char *path, const char *bytes, long n,
+                    msph_error *e)
 {
     FILE *f = fopen(path, "wb");
-    if (!f) {
-        mc_seterr(e, "%s: %s", path, strerror(errno));
-        return MC_ESYS;
-    }
+    if (!f)
+        return msph_error_set(e, MSPH_EIO, path, 0, NULL, "%s",
+                              strerror(errno));
     long put = n > 0 ? (long)fwrite(bytes, 1, n, f) : 0;
     int bad = (put != n) | (fclose(f) != 0);
-    if (bad) {
-        mc_seterr(e, "%s: write error", path);
-        return MC_ESYS;
-    }
-    return MC_OK;
+    if (bad)
+        return msph_error_set(e, MSPH_EIO, path, 0, NULL, "write error");
+    return MSPH_OK;
 }
 
 int util_path_type(const char *path)
@@ -139,31 +125,26 @@ int util_path_type(const char *path)
     return -1;
 }
 
-int util_mkdirs(const char *path, mc_error *e)
+int util_mkdirs(const char *path, msph_error *e)
 {
     char buf[4096];
     int len = (int)strlen(path);
-    if (len >= (int)sizeof buf) {
-        mc_seterr(e, "%s: path too long", path);
-        return MC_EINPUT;
-    }
+    if (len >= (int)sizeof buf)
+        return msph_error_set(e, MSPH_EINPUT, path, 0, NULL, "path too long");
     memcpy(buf, path, len + 1);
     for (int i = 1; i <= len; i++) {
         if (buf[i] != '/' && buf[i] != '\0')
             continue;
         char c = buf[i];
         buf[i] = '\0';
-        if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
-            mc_seterr(e, "%s: %s", buf, strerror(errno));
-            return MC_ESYS;
-        }
+        if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+            return msph_error_set(e, MSPH_EIO, buf, 0, NULL, "%s",
+                                  strerror(errno));
         buf[i] = c;
     }
-    if (util_path_type(path) != 1) {
-        mc_seterr(e, "%s: not a folder", path);
-        return MC_ESYS;
-    }
-    return MC_OK;
+    if (util_path_type(path) != 1)
+        return msph_error_set(e, MSPH_EIO, path, 0, NULL, "not a folder");
+    return MSPH_OK;
 }
 
 static int cmp_str(const void *a, const void *b)
@@ -171,36 +152,35 @@ static int cmp_str(const void *a, const void *b)
     return strcmp(*(char *const *)a, *(char *const *)b);
 }
 
-static int list_dir(const char *dir, const char *rel, strlist *out, mc_error *e)
+static int list_dir(const char *dir, const char *rel, strlist *out,
+                    msph_error *e)
 {
     DIR *d = opendir(dir);
-    if (!d) {
-        mc_seterr(e, "%s: %s", dir, strerror(errno));
-        return MC_EINPUT;
-    }
+    if (!d)
+        return msph_error_set(e, MSPH_EIO, dir, 0, NULL, "%s",
+                              strerror(errno));
     strlist names = {0};
     struct dirent *de;
-    int st = MC_OK;
-    while (st == MC_OK && (de = readdir(d)) != NULL) {
+    int st = MSPH_OK;
+    while (st == MSPH_OK && (de = readdir(d)) != NULL) {
         if (strcmp(de->d_name, ".") == 0 || strcmp(de->d_name, "..") == 0)
             continue;
         st = sl_push(&names, de->d_name);
     }
     closedir(d);
-    if (st != MC_OK) {
+    if (st != MSPH_OK) {
         sl_free(&names);
-        mc_seterr(e, "%s: out of memory", dir);
-        return st;
+        return msph_error_set(e, st, dir, 0, NULL, "out of memory");
     }
     if (names.n > 1)
         qsort(names.v, names.n, sizeof names.v[0], cmp_str);
-    for (int i = 0; i < names.n && st == MC_OK; i++) {
+    for (int i = 0; i < names.n && st == MSPH_OK; i++) {
         char full[4096], r[4096];
         int n1 = snprintf(full, sizeof full, "%s/%s", dir, names.v[i]);
         int n2 = snprintf(r, sizeof r, "%s%s", rel, names.v[i]);
         if (n1 >= (int)sizeof full || n2 >= (int)sizeof r - 1) {
-            mc_seterr(e, "%s/%s: path too long", dir, names.v[i]);
-            st = MC_EINPUT;
+            st = msph_error_set(e, MSPH_EINPUT, NULL, 0, NULL,
+                                "%s/%s: path too long", dir, names.v[i]);
             break;
         }
         int t = util_path_type(full);
@@ -209,22 +189,22 @@ static int list_dir(const char *dir, const char *rel, strlist *out, mc_error *e)
         } else if (t == 1) {
             strcat(r, "/");
             st = sl_push(out, r);
-            if (st == MC_OK)
+            if (st == MSPH_OK)
                 st = list_dir(full, r, out, e);
         } else {
-            mc_seterr(e, "%s: neither a regular file nor a folder", full);
-            st = MC_EINPUT;
+            st = msph_error_set(e, MSPH_EINPUT, full, 0, NULL,
+                                "neither a regular file nor a folder");
         }
-        if (st == MC_ESYS && !e->msg[0])
-            mc_seterr(e, "out of memory");
+        if (st == MSPH_ENOMEM && e->status == MSPH_OK)
+            msph_error_set(e, st, dir, 0, NULL, "out of memory");
     }
     sl_free(&names);
     return st;
 }
 
-int util_list_tree(const char *dir, strlist *out, mc_error *e)
+int util_list_tree(const char *dir, strlist *out, msph_error *e)
 {
-    e->msg[0] = '\0';
+    msph_error_set(e, MSPH_OK, NULL, 0, NULL, "%s", "");
     return list_dir(dir, "", out, e);
 }
 

@@ -73,7 +73,7 @@ static double area_integrand(double r, void *p)
     return 2.0 * M_PI * r * kernel_c(p, r);
 }
 
-static int area_integral(const struct kstate *k, double *v, mc_error *e)
+static int area_integral(const struct kstate *k, double *v, msph_error *e)
 {
     /* the integrand is single precision: ask for 1e-6 relative */
     gsl_integration_workspace *w = gsl_integration_workspace_alloc(200);
@@ -82,10 +82,11 @@ static int area_integral(const struct kstate *k, double *v, mc_error *e)
     int st = gsl_integration_qagp(&f, pts, 3, 0.0, 1e-6, 200, w, v, &err);
     gsl_integration_workspace_free(w);
     if (st != GSL_SUCCESS) {
-        mc_seterr(e, "adhesion kernel area integral: %s", gsl_strerror(st));
-        return MC_EINPUT;
+        return msph_error_set(e, MSPH_EINPUT, NULL, 0, NULL,
+                              "adhesion kernel area integral: %s",
+                              gsl_strerror(st));
     }
-    return MC_OK;
+    return MSPH_OK;
 }
 
 /* check values of spec microsph.md 3 at H = 1 */
@@ -99,14 +100,11 @@ static const struct {
     {2, 0.75, 0.067143}, {2, 1.0, 0.0},
 };
 
-static int kernels(const char *outdir)
+static int kernels(const char *outdir, msph_error *e)
 {
-    mc_error e;
-    FILE *dat = vopen_data(outdir, "adhesion_kernel.dat", &e);
-    if (!dat) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return 2;
-    }
+    FILE *dat = vopen_data(outdir, "adhesion_kernel.dat", e);
+    if (!dat)
+        return e->status;
     /* H = 1 (the check values' support), a SPHysics support 2h at
      * dx = 0.02 m, and a micro-scale one at dx = 1e-5 m */
     const float hs[] = {0.5f, 0.0367695f, 1.8e-5f};
@@ -140,11 +138,10 @@ static int kernels(const char *outdir)
     struct kstate k1[2];
     kstate_init(&k1[0], 1, 0.5f);
     kstate_init(&k1[1], 2, 0.5f);
-    FILE *chk = vopen_data(outdir, "adhesion_kernel_check.dat", &e);
+    FILE *chk = vopen_data(outdir, "adhesion_kernel_check.dat", e);
     if (!chk) {
         fclose(dat);
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return 2;
+        return e->status;
     }
     for (size_t i = 0; i < sizeof check_values / sizeof check_values[0]; i++) {
         double a = kernel_c(&k1[check_values[i].model - 1], check_values[i].s);
@@ -167,10 +164,8 @@ static int kernels(const char *outdir)
         kstate_init(&k[0], 1, hs[ih]);
         kstate_init(&k[1], 2, hs[ih]);
         double v1, v2;
-        if (area_integral(&k[0], &v1, &e) || area_integral(&k[1], &v2, &e)) {
-            fprintf(stderr, "msph-validate: %s\n", e.msg);
-            return 2;
-        }
+        if (area_integral(&k[0], &v1, e) || area_integral(&k[1], &v2, e))
+            return e->status;
         double H = k[0].mr.h_adh;
         worst1 = fmax(worst1, fabs(v1 / 0.0101933 - 1.0));
         worst2 = fmax(worst2, fabs(v2 * H / (209.0 / 1120.0) - 1.0));
@@ -179,7 +174,7 @@ static int kernels(const char *outdir)
     vrow("adhesion_kernel", "model1_area_rel_err_all_H", worst1, 0.0, 1e-5);
     vrow("adhesion_kernel", "model2_area_times_H_rel_err_all_H", worst2, 0.0,
         1e-5);
-    return MC_OK;
+    return MSPH_OK;
 }
 
 /* ------------------------------------------------------------ the disc */
@@ -191,15 +186,14 @@ struct disc_run {
     int sgn; /* +1 when the disc is the coloured phase, else -1 */
 };
 
-static int open_disc_run(const char *dir, struct disc_run *d, mc_error *e)
+static int open_disc_run(const char *dir, struct disc_run *d, msph_error *e)
 {
     int st = rf_read_indat(dir, &d->in, e);
-    if (st == MC_OK)
+    if (st == MSPH_OK)
         st = rf_read_microsph(dir, &d->ms, e);
-    if (st == MC_OK && d->ms.ndisc == 0) {
-        mc_seterr(e, "%s/MICROSPH: no circle region (the disc)", dir);
-        st = MC_EINPUT;
-    }
+    if (st == MSPH_OK && d->ms.ndisc == 0)
+        st = msph_error_set(e, MSPH_EINPUT, NULL, 0, NULL,
+                            "%s/MICROSPH: no circle region (the disc)", dir);
     d->sgn = d->ms.disc.phase == d->ms.coloured_phase ? 1 : -1;
     return st;
 }
@@ -226,21 +220,17 @@ static struct pview pview(const struct disc_run *d, const struct rf_frame *f,
     return v;
 }
 
-static int disc(const char *dir, const char *outdir)
+static int disc(const char *dir, const char *outdir, msph_error *e)
 {
-    mc_error e;
     struct disc_run d;
     struct rf_frame f;
-    if (open_disc_run(dir, &d, &e) != MC_OK ||
-        rf_load_frame(dir, 1, d.in.np, &f, &e) != MC_OK) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return 2;
-    }
-    FILE *dat = vopen_data(outdir, "static_disc.dat", &e);
+    if (open_disc_run(dir, &d, e) != MSPH_OK ||
+        rf_load_frame(dir, 1, d.in.np, &f, e) != MSPH_OK)
+        return e->status;
+    FILE *dat = vopen_data(outdir, "static_disc.dat", e);
     if (!dat) {
         rf_free_frame(&f);
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return 2;
+        return e->status;
     }
     double R = d.ms.disc.R, sigma = d.ms.sigma;
     long n = d.in.np - d.in.nb, m = 0;
@@ -284,9 +274,8 @@ static int disc(const char *dir, const char *outdir)
     rf_free_frame(&f);
     if (m == 0) {
         free(kw), free(w), free(ang);
-        fprintf(stderr, "msph-validate: %s: no interface particle in CPART_0001\n",
-                dir);
-        return 2;
+        return msph_error_set(e, MSPH_EINPUT, dir, 0, NULL,
+                              "no interface particle in CPART_0001");
     }
     double kmean = gsl_stats_wmean(w, 1, kw, 1, m);
     double amean = gsl_stats_mean(ang, 1, m);
@@ -308,41 +297,36 @@ static int disc(const char *dir, const char *outdir)
         fabs(fin / (2.0 * M_PI * R) / (sigma / R) - 1.0), 0.0, 0.07);
     /* a closed interface exerts no net force: 1 % of the total magnitude */
     vrow("static_disc", "net_force_ratio", hypot(fx, fz) / fabs_sum, 0.0, 0.01);
-    return MC_OK;
+    return MSPH_OK;
 }
 
-static int laplace(const char *dir, const char *outdir)
+static int laplace(const char *dir, const char *outdir, msph_error *e)
 {
-    mc_error e;
     struct disc_run d;
-    if (open_disc_run(dir, &d, &e) != MC_OK) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return 2;
-    }
+    if (open_disc_run(dir, &d, e) != MSPH_OK)
+        return e->status;
     int nf = rf_count_frames(dir);
-    if (nf < 3) {
-        fprintf(stderr, "msph-validate: %s: %d snapshots, the Laplace case "
-                "needs at least 3\n", dir, nf);
-        return 2;
-    }
-    FILE *hist = vopen_data(outdir, "laplace_history.dat", &e);
-    FILE *prof = hist ? vopen_data(outdir, "laplace_profile.dat", &e) : NULL;
+    if (nf < 3)
+        return msph_error_set(e, MSPH_EINPUT, dir, 0, NULL,
+                              "%d snapshots, the Laplace case needs at least "
+                              "3", nf);
+    FILE *hist = vopen_data(outdir, "laplace_history.dat", e);
+    FILE *prof = hist ? vopen_data(outdir, "laplace_profile.dat", e) : NULL;
     if (!prof) {
         if (hist)
             fclose(hist);
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return 2;
+        return e->status;
     }
     double R = d.ms.disc.R, sigma = d.ms.sigma, h = d.in.h;
     int first = nf - nf / 3; /* the last third of the snapshots */
     double *dp = malloc(sizeof(double) * nf), *spd = malloc(sizeof(double) * nf);
     double Reff = R, xlo = 0, xhi = 0, zlo = 0, zhi = 0;
-    int navg = 0, st = MC_OK;
+    int navg = 0, st = MSPH_OK;
     fprintf(hist, "# t dp/(sigma/R_eff) mean_speed/u_cap averaged\n");
     fprintf(prof, "# r/R_eff p/(sigma/R_eff) phase (last snapshot)\n");
-    for (int k = 1; k <= nf && st == MC_OK; k++) {
+    for (int k = 1; k <= nf && st == MSPH_OK; k++) {
         struct rf_frame f;
-        if ((st = rf_load_frame(dir, k, d.in.np, &f, &e)) != MC_OK)
+        if ((st = rf_load_frame(dir, k, d.in.np, &f, e)) != MSPH_OK)
             break;
         /* the extent of the fluid, the disc's area (its equivalent radius) */
         double area = 0.0, spsum = 0.0;
@@ -381,10 +365,10 @@ static int laplace(const char *dir, const char *outdir)
         }
         rf_free_frame(&f);
         if (nin == 0 || nout == 0) {
-            mc_seterr(&e, "%s snapshot %d: no particle %s the disc away from "
-                      "the interface and the walls", dir, k,
-                      nin == 0 ? "inside" : "outside");
-            st = MC_EINPUT;
+            st = msph_error_set(e, MSPH_EINPUT, NULL, 0, NULL,
+                                "%s snapshot %d: no particle %s the disc away "
+                                "from the interface and the walls", dir, k,
+                                nin == 0 ? "inside" : "outside");
             break;
         }
         double ucap = sqrt(sigma / (d.in.rho0 * Reff));
@@ -400,10 +384,9 @@ static int laplace(const char *dir, const char *outdir)
     }
     fclose(hist);
     fclose(prof);
-    if (st != MC_OK) {
+    if (st != MSPH_OK) {
         free(dp), free(spd);
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return 2;
+        return e->status;
     }
     double jump = gsl_stats_mean(dp, 1, navg);
     double jsd = navg > 1 ? gsl_stats_sd(dp, 1, navg) : 0.0;
@@ -419,21 +402,21 @@ static int laplace(const char *dir, const char *outdir)
     /* at rest: the mean speed a small fraction of the capillary velocity
      * sqrt(sigma/(rho0 R)) */
     vrow("laplace", "mean_speed_over_capillary", smax, 0.0, 0.05);
-    return MC_OK;
+    return MSPH_OK;
 }
 
-int cmd_kernels(int n, char **arg)
+int cmd_kernels(int n, char **arg, msph_error *e)
 {
     (void)n;
-    return kernels(arg[0]);
+    return kernels(arg[0], e);
 }
-int cmd_disc(int n, char **arg)
+int cmd_disc(int n, char **arg, msph_error *e)
 {
     (void)n;
-    return disc(arg[0], arg[1]);
+    return disc(arg[0], arg[1], e);
 }
-int cmd_laplace(int n, char **arg)
+int cmd_laplace(int n, char **arg, msph_error *e)
 {
     (void)n;
-    return laplace(arg[0], arg[1]);
+    return laplace(arg[0], arg[1], e);
 }

@@ -7,28 +7,29 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int load(const char *path, lf_file *f, mc_error *e)
+static int load(const char *path, lf_file *f, msph_error *e)
 {
     memset(f, 0, sizeof *f);
     f->kind = lf_kind_of_name(path);
     int st = util_read_file(path, &f->bytes, &f->nbytes, e);
-    if (st != MC_OK)
+    if (st != MSPH_OK)
         return st;
     return lf_parse(f, path, e);
 }
 
-int rf_read_indat(const char *dir, struct rf_indat *in, mc_error *e)
+int rf_read_indat(const char *dir, struct rf_indat *in, msph_error *e)
 {
     char path[1024];
     snprintf(path, sizeof path, "%s/INDAT", dir);
     lf_file f;
     int st = load(path, &f, e);
-    if (st != MC_OK)
+    if (st != MSPH_OK)
         return st;
     if (f.nrows < 32) {
-        mc_seterr(e, "%s: %ld lines, expected 47", path, f.nrows);
+        msph_error_set(e, MSPH_EINPUT, path, 0, NULL, "%ld lines, expected 47",
+                       f.nrows);
         lf_free(&f);
-        return MC_EINPUT;
+        return MSPH_EINPUT;
     }
     const double *v = f.v; /* one value per line, line n at v[n - 1] */
     in->kernel = (int)v[0];
@@ -51,17 +52,17 @@ int rf_read_indat(const char *dir, struct rf_indat *in, mc_error *e)
     in->out = v[31];
     in->kernel_correction = f.nrows >= 40 ? (int)v[39] : 0;
     lf_free(&f);
-    return MC_OK;
+    return MSPH_OK;
 }
 
-int rf_read_microsph(const char *dir, struct rf_microsph *ms, mc_error *e)
+int rf_read_microsph(const char *dir, struct rf_microsph *ms, msph_error *e)
 {
     char path[1024];
     snprintf(path, sizeof path, "%s/MICROSPH", dir);
     char *text;
     long n;
     int st = util_read_file(path, &text, &n, e);
-    if (st != MC_OK)
+    if (st != MSPH_OK)
         return st;
     memset(ms, 0, sizeof *ms);
     ms->coloured_phase = 1;
@@ -97,18 +98,16 @@ int rf_read_microsph(const char *dir, struct rf_microsph *ms, mc_error *e)
             }
         }
         if (!ok) {
-            mc_seterr(e, "%s line %d: cannot read the values of %s", path,
-                      line, key);
+            msph_error_set(e, MSPH_EINPUT, path, line, NULL,
+                           "cannot read the values of %s", key);
             free(text);
-            return MC_EINPUT;
+            return MSPH_EINPUT;
         }
     }
     free(text);
-    if (!have_sigma) {
-        mc_seterr(e, "%s: no sigma line", path);
-        return MC_EINPUT;
-    }
-    return MC_OK;
+    if (!have_sigma)
+        return msph_error_set(e, MSPH_EINPUT, path, 0, NULL, "no sigma line");
+    return MSPH_OK;
 }
 
 int rf_count_frames(const char *dir)
@@ -124,7 +123,7 @@ int rf_count_frames(const char *dir)
 }
 
 int rf_load_frame(const char *dir, int k, long np, struct rf_frame *f,
-                  mc_error *e)
+                  msph_error *e)
 {
     char path[1024];
     memset(f, 0, sizeof *f);
@@ -134,17 +133,16 @@ int rf_load_frame(const char *dir, int k, long np, struct rf_frame *f,
     for (int w = 0; w < 2; w++) {
         snprintf(path, sizeof path, "%s/%s_%04d", dir, name[w], k);
         int st = load(path, t[w], e);
-        if (st == MC_OK && (t[w]->nrows != np || t[w]->ncols != ncols[w])) {
-            mc_seterr(e, "%s: %ld rows of %d columns, expected %ld of %d", path,
-                      t[w]->nrows, t[w]->ncols, np, ncols[w]);
-            st = MC_EINPUT;
-        }
-        if (st != MC_OK) {
+        if (st == MSPH_OK && (t[w]->nrows != np || t[w]->ncols != ncols[w]))
+            st = msph_error_set(e, MSPH_EINPUT, path, 0, NULL,
+                                "%ld rows of %d columns, expected %ld of %d",
+                                t[w]->nrows, t[w]->ncols, np, ncols[w]);
+        if (st != MSPH_OK) {
             rf_free_frame(f);
             return st;
         }
     }
-    return MC_OK;
+    return MSPH_OK;
 }
 
 void rf_free_frame(struct rf_frame *f)
@@ -155,49 +153,53 @@ void rf_free_frame(struct rf_frame *f)
 
 /* a particle table DIR/NAME with np rows of 7 columns */
 static int load_table(const char *dir, const char *name, long np, lf_file *t,
-                      mc_error *e)
+                      msph_error *e)
 {
     char path[1024];
     snprintf(path, sizeof path, "%s/%s", dir, name);
     int st = load(path, t, e);
-    if (st == MC_OK && (t->nrows != np || t->ncols != 7)) {
-        mc_seterr(e, "%s: %ld rows of %d columns, expected %ld of 7", path,
-                  t->nrows, t->ncols, np);
-        st = MC_EINPUT;
-    }
-    if (st != MC_OK)
+    if (st == MSPH_OK && (t->nrows != np || t->ncols != 7))
+        st = msph_error_set(e, MSPH_EINPUT, path, 0, NULL,
+                            "%ld rows of %d columns, expected %ld of 7",
+                            t->nrows, t->ncols, np);
+    if (st != MSPH_OK)
         lf_free(t);
     return st;
 }
 
-int rf_load_part(const char *dir, int k, long np, lf_file *part, mc_error *e)
+int rf_load_part(const char *dir, int k, long np, lf_file *part,
+                 msph_error *e)
 {
     char name[32];
     snprintf(name, sizeof name, "PART_%04d", k);
     return load_table(dir, name, np, part, e);
 }
 
-int rf_load_ipart(const char *dir, long np, lf_file *ipart, mc_error *e)
+int rf_load_ipart(const char *dir, long np, lf_file *ipart, msph_error *e)
 {
     return load_table(dir, "IPART", np, ipart, e);
 }
 
 void rf_free_part(lf_file *part) { lf_free(part); }
 
-int rf_read_times(const char *dir, double **t, int *n, mc_error *e)
+int rf_read_times(const char *dir, double **t, int *n, msph_error *e)
 {
     char path[1024];
     snprintf(path, sizeof path, "%s/DT", dir);
     char *text;
     long nbytes;
     int st = util_read_file(path, &text, &nbytes, e);
-    if (st != MC_OK)
+    if (st != MSPH_OK)
         return st;
     long cap = 1;
     for (long i = 0; i < nbytes; i++)
         cap += text[i] == '\n';
     *t = malloc(cap * sizeof **t);
     *n = 0;
+    if (!*t) {
+        free(text);
+        return msph_error_set(e, MSPH_ENOMEM, path, 0, NULL, "out of memory");
+    }
     int line = 0;
     for (char *p = text, *next; p < text + nbytes; p = next) {
         char *end = memchr(p, '\n', text + nbytes - p);
@@ -210,14 +212,15 @@ int rf_read_times(const char *dir, double **t, int *n, mc_error *e)
         if (sscanf(p, "%lf", &v) != 1) {
             if (strspn(p, " \r\t") == strlen(p))
                 continue;
-            mc_seterr(e, "%s line %d: no time in the first column", path, line);
+            msph_error_set(e, MSPH_EINPUT, path, line, NULL,
+                           "no time in the first column");
             free(*t);
             *t = NULL;
             free(text);
-            return MC_EINPUT;
+            return MSPH_EINPUT;
         }
         (*t)[(*n)++] = v;
     }
     free(text);
-    return MC_OK;
+    return MSPH_OK;
 }

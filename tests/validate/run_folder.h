@@ -2,7 +2,8 @@
  * folder: INDAT values (spec file-formats.md 2.1), the MICROSPH options
  * (docs/microsph.md "The MICROSPH file") and the snapshots PART_nnnn with
  * their side files CPART_nnnn, parsed with msph-compare's readers
- * (compare/legacy_files.h). */
+ * (compare/legacy_files.h).  The readers return an msph_status and fill
+ * the msph_error (compat/io/msph_error.h) naming the file and line. */
 #ifndef MSPH_VALIDATE_RUN_FOLDER_H
 #define MSPH_VALIDATE_RUN_FOLDER_H
 
@@ -48,23 +49,24 @@ struct rf_frame {
     lf_file part, cpart;
 };
 
-int rf_read_indat(const char *dir, struct rf_indat *in, mc_error *e);
-int rf_read_microsph(const char *dir, struct rf_microsph *ms, mc_error *e);
+int rf_read_indat(const char *dir, struct rf_indat *in, msph_error *e);
+int rf_read_microsph(const char *dir, struct rf_microsph *ms, msph_error *e);
 
 /* the number of snapshots PART_0001, PART_0002, ... present in dir */
 int rf_count_frames(const char *dir);
 
 /* loads snapshot k (1-based) and checks that both files have np rows */
 int rf_load_frame(const char *dir, int k, long np, struct rf_frame *f,
-                  mc_error *e);
+                  msph_error *e);
 void rf_free_frame(struct rf_frame *f);
 
 /* snapshot k (1-based) of a run with or without Micro-SPH options: PART_k
  * only (columns x z u w rho p m), checked to have np rows */
-int rf_load_part(const char *dir, int k, long np, lf_file *part, mc_error *e);
+int rf_load_part(const char *dir, int k, long np, lf_file *part,
+                 msph_error *e);
 
 /* the initial particles IPART (the same columns), checked to have np rows */
-int rf_load_ipart(const char *dir, long np, lf_file *ipart, mc_error *e);
+int rf_load_ipart(const char *dir, long np, lf_file *ipart, msph_error *e);
 void rf_free_part(lf_file *part);
 
 /* the times of the snapshots, from the first column of DT (spec
@@ -72,7 +74,7 @@ void rf_free_part(lf_file *part);
  * lines after the header.  DT has one line per PART, DETPART and EPART
  * snapshot, so this mapping holds for runs without DETPART output (the
  * validation decks); the caller frees *t. */
-int rf_read_times(const char *dir, double **t, int *n, mc_error *e);
+int rf_read_times(const char *dir, double **t, int *n, msph_error *e);
 
 /* row i (1-based particle index) of a table */
 static inline const double *rf_row(const lf_file *t, long i)

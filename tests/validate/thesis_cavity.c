@@ -69,12 +69,12 @@ struct ghia {
     double coord[MAXPTS], vel[MAXPTS];
 };
 
-static int read_ghia(const char *path, struct ghia *g, mc_error *e)
+static int read_ghia(const char *path, struct ghia *g, msph_error *e)
 {
     char *text;
     long n;
     int st = util_read_file(path, &text, &n, e);
-    if (st != MC_OK)
+    if (st != MSPH_OK)
         return st;
     g->n = 0;
     int lineno = 0, nu = 0, nw = 0;
@@ -89,25 +89,27 @@ static int read_ghia(const char *path, struct ghia *g, mc_error *e)
         if (p[strspn(p, " \t\r")] == '#' || p[strspn(p, " \t\r")] == '\0')
             continue;
         if (sscanf(p, "%63s %lf %lf", table, &c, &v) != 3) {
-            mc_seterr(e, "%s line %d: expected 'table coord velocity'", path,
-                      lineno);
+            msph_error_set(e, MSPH_EINPUT, path, lineno, NULL,
+                           "expected 'table coord velocity'");
             free(text);
-            return MC_EINPUT;
+            return MSPH_EINPUT;
         }
         int line = !strcmp(table, "u_centre_x0.5")   ? 0
                    : !strcmp(table, "v_centre_y0.5") ? 1
                                                      : -1;
         if (line < 0) {
-            mc_seterr(e, "%s line %d: unknown table '%s'", path, lineno, table);
+            msph_error_set(e, MSPH_EINPUT, path, lineno, NULL,
+                           "unknown table '%s'", table);
             free(text);
-            return MC_EINPUT;
+            return MSPH_EINPUT;
         }
         if (c <= 0.0 || c >= 1.0)
             continue; /* the wall and lid values: boundary conditions */
         if (g->n == MAXPTS) {
-            mc_seterr(e, "%s: more than %d points", path, MAXPTS);
+            msph_error_set(e, MSPH_EINPUT, path, 0, NULL,
+                           "more than %d points", MAXPTS);
             free(text);
-            return MC_EINPUT;
+            return MSPH_EINPUT;
         }
         g->line[g->n] = line;
         g->coord[g->n] = c;
@@ -117,11 +119,11 @@ static int read_ghia(const char *path, struct ghia *g, mc_error *e)
     }
     free(text);
     if (nu == 0 || nw == 0) {
-        mc_seterr(e, "%s: no interior points of %s", path,
-                  nu ? "v_centre_y0.5" : "u_centre_x0.5");
-        return MC_EINPUT;
+        return msph_error_set(e, MSPH_EINPUT, path, 0, NULL,
+                              "no interior points of %s",
+                              nu ? "v_centre_y0.5" : "u_centre_x0.5");
     }
-    return MC_OK;
+    return MSPH_OK;
 }
 
 /* the cubic spline's shape (normalisation cancels in the fit) */
@@ -196,11 +198,11 @@ static double interp(const struct cav *c, const lf_file *part, double px,
 }
 
 /* the cavity's walls from the boundary particles of PART_1 */
-static int walls(const char *dir, struct cav *c, mc_error *e)
+static int walls(const char *dir, struct cav *c, msph_error *e)
 {
     lf_file p1;
     int st = rf_load_part(dir, 1, c->in.np, &p1, e);
-    if (st != MC_OK)
+    if (st != MSPH_OK)
         return st;
     double xl = -INFINITY, xr = INFINITY, zb = -INFINITY, zt = INFINITY;
     double xm = 0.5 * c->in.vlx, zm = 0.5 * c->in.vlz, U = 0.0;
@@ -214,24 +216,24 @@ static int walls(const char *dir, struct cav *c, mc_error *e)
     }
     rf_free_part(&p1);
     if (!isfinite(xl) || !isfinite(xr) || !isfinite(zb) || !isfinite(zt)) {
-        mc_seterr(e, "%s: the boundary particles do not close the cavity "
-                  "(side walls, floor and lid needed)", dir);
-        return MC_EINPUT;
+        return msph_error_set(e, MSPH_EINPUT, dir, 0, NULL,
+                              "the boundary particles do not close the "
+                              "cavity (side walls, floor and lid needed)");
     }
     if (fabs((xr - xl) - (zt - zb)) > 0.01 * (xr - xl)) {
-        mc_seterr(e, "%s: the cavity is %g x %g m, not square", dir, xr - xl,
-                  zt - zb);
-        return MC_EINPUT;
+        return msph_error_set(e, MSPH_EINPUT, dir, 0, NULL,
+                              "the cavity is %g x %g m, not square", xr - xl,
+                              zt - zb);
     }
     if (!(U > 0.0)) {
-        mc_seterr(e, "%s: no boundary particle moves (no lid)", dir);
-        return MC_EINPUT;
+        return msph_error_set(e, MSPH_EINPUT, dir, 0, NULL,
+                              "no boundary particle moves (no lid)");
     }
     c->x0 = xl;
     c->z0 = zb;
     c->l = xr - xl;
     c->U = U;
-    return MC_OK;
+    return MSPH_OK;
 }
 
 static double rms_of(const struct ghia *g, const double *v, int line)
@@ -246,19 +248,17 @@ static double rms_of(const struct ghia *g, const double *v, int line)
     return sqrt(s / n);
 }
 
-static int cavity(const char *dir, const char *outdir, const char *ghia_path)
+static int cavity(const char *dir, const char *outdir, const char *ghia_path,
+                  msph_error *e)
 {
-    mc_error e;
     struct cav c = {0};
     struct ghia g;
     double *t = NULL;
     int nt;
-    if (rf_read_indat(dir, &c.in, &e) != MC_OK || walls(dir, &c, &e) != MC_OK ||
-        read_ghia(ghia_path, &g, &e) != MC_OK ||
-        rf_read_times(dir, &t, &nt, &e) != MC_OK) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return 2;
-    }
+    if (rf_read_indat(dir, &c.in, e) != MSPH_OK || walls(dir, &c, e) != MSPH_OK ||
+        read_ghia(ghia_path, &g, e) != MSPH_OK ||
+        rf_read_times(dir, &t, &nt, e) != MSPH_OK)
+        return e->status;
     c.h = c.in.h;
     int nf = rf_count_frames(dir), first = 0, navg = 0;
     if (nt < nf)
@@ -266,17 +266,17 @@ static int cavity(const char *dir, const char *outdir, const char *ghia_path)
     for (int k = nf; k >= 1 && t[k - 1] * c.U / c.l >= T_AVG; k--)
         first = k, navg++;
     if (navg < 2) {
-        fprintf(stderr, "msph-validate: %s: %d snapshots with t U/l >= %g (the "
-                "last at t U/l = %.3g): the run is too short\n", dir, navg,
-                T_AVG, nf ? t[nf - 1] * c.U / c.l : 0.0);
+        msph_error_set(e, MSPH_EINPUT, dir, 0, NULL,
+                       "%d snapshots with t U/l >= %g (the last at t U/l = "
+                       "%.3g): the run is too short", navg, T_AVG,
+                       nf ? t[nf - 1] * c.U / c.l : 0.0);
         free(t);
-        return 2;
+        return e->status;
     }
-    FILE *hist = vopen_data(outdir, "cavity_history.dat", &e);
+    FILE *hist = vopen_data(outdir, "cavity_history.dat", e);
     if (!hist) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
         free(t);
-        return 2;
+        return e->status;
     }
     fprintf(stderr, CASE ": cavity l = %.6g m, lid U = %.6g m/s, nu = %g m^2/s, "
             "Re = U l/nu = %.4g; %ld fluid particles, h = %.4g m; averaging %d "
@@ -286,10 +286,10 @@ static int cavity(const char *dir, const char *outdir, const char *ghia_path)
     fprintf(hist, "# tU/l rms_vs_ghia mean_speed/U max_lid_rho/rho0 averaged\n");
     double avg[MAXPTS] = {0}, firstv[MAXPTS] = {0}, lastv[MAXPTS] = {0};
     double lu[NLINE] = {0}, lw[NLINE] = {0};
-    int st = MC_OK;
+    int st = MSPH_OK;
     for (int k = 1; k <= nf; k++) {
         lf_file part;
-        if ((st = rf_load_part(dir, k, c.in.np, &part, &e)) != MC_OK)
+        if ((st = rf_load_part(dir, k, c.in.np, &part, e)) != MSPH_OK)
             break;
         double v[MAXPTS], speed = 0.0, lidrho = 0.0;
         long lost = 0;
@@ -334,21 +334,18 @@ static int cavity(const char *dir, const char *outdir, const char *ghia_path)
     }
     fclose(hist);
     free(t);
-    if (st != MC_OK) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return 2;
-    }
-    FILE *fu = vopen_data(outdir, "cavity_u.dat", &e);
-    FILE *fw = fu ? vopen_data(outdir, "cavity_w.dat", &e) : NULL;
-    FILE *gu = fw ? vopen_data(outdir, "cavity_ghia_u.dat", &e) : NULL;
-    FILE *gw = gu ? vopen_data(outdir, "cavity_ghia_w.dat", &e) : NULL;
+    if (st != MSPH_OK)
+        return e->status;
+    FILE *fu = vopen_data(outdir, "cavity_u.dat", e);
+    FILE *fw = fu ? vopen_data(outdir, "cavity_w.dat", e) : NULL;
+    FILE *gu = fw ? vopen_data(outdir, "cavity_ghia_u.dat", e) : NULL;
+    FILE *gw = gu ? vopen_data(outdir, "cavity_ghia_w.dat", e) : NULL;
     if (!gw) {
         FILE *f[3] = {fu, fw, gu};
         for (int i = 0; i < 3; i++)
             if (f[i])
                 fclose(f[i]);
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return 2;
+        return e->status;
     }
     fprintf(fu, "# z/l u/U along x = l/2 (averaged snapshots)\n");
     fprintf(fw, "# x/l w/U along z = l/2 (averaged snapshots)\n");
@@ -389,11 +386,11 @@ static int cavity(const char *dir, const char *outdir, const char *ghia_path)
      * resolution must stay within, and small enough that a wrong vortex
      * (position or strength) fails: the centreline minimum of u is -0.21 U. */
     vrow(CASE, "rms_err_over_lid", rms, 0.0, 0.05);
-    return MC_OK;
+    return MSPH_OK;
 }
 
-int cmd_cavity(int n, char **arg)
+int cmd_cavity(int n, char **arg, msph_error *e)
 {
     (void)n;
-    return cavity(arg[0], arg[1], arg[2]);
+    return cavity(arg[0], arg[1], arg[2], e);
 }

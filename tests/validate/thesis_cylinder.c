@@ -81,14 +81,14 @@ struct cyl_run {
     double wdp;           /* tensile correction: W at the reference spacing */
 };
 
-static int read_run(const char *dir, struct cyl_run *r, mc_error *e)
+static int read_run(const char *dir, struct cyl_run *r, msph_error *e)
 {
     memset(r, 0, sizeof *r);
     struct rf_indat in;
     struct rf_microsph ms;
     int st;
-    if ((st = rf_read_indat(dir, &in, e)) != MC_OK ||
-        (st = rf_read_microsph(dir, &ms, e)) != MC_OK)
+    if ((st = rf_read_indat(dir, &in, e)) != MSPH_OK ||
+        (st = rf_read_microsph(dir, &ms, e)) != MSPH_OK)
         return st;
     r->kernel = in.kernel;
     r->visc = in.viscosity;
@@ -111,16 +111,18 @@ static int read_run(const char *dir, struct cyl_run *r, mc_error *e)
     if (r->ibc != 2 || r->kcorr == 2 || (r->visc != 1 && r->visc != 2) ||
         (r->kernel != 1 && r->kernel != 2 && r->kernel != 3 &&
          r->kernel != 5)) {
-        mc_seterr(e, "%s: the force on the boundary is computed for "
-                  "Dalrymple boundaries (IBC 2, found %d), no gradient "
-                  "correction (found %d), artificial or laminar viscosity "
-                  "(found %d) and kernels 1, 2, 3, 5 (found %d)",
-                  dir, r->ibc, r->kcorr, r->visc, r->kernel);
-        return MC_EINPUT;
+        return msph_error_set(e, MSPH_EINPUT, dir, 0, NULL,
+                              "the force on the boundary is computed for "
+                              "Dalrymple boundaries (IBC 2, found %d), no "
+                              "gradient correction (found %d), artificial or "
+                              "laminar viscosity (found %d) and kernels 1, 2, "
+                              "3, 5 (found %d)",
+                              r->ibc, r->kcorr, r->visc, r->kernel);
     }
     if (!(r->fx > 0.0)) {
-        mc_seterr(e, "%s/MICROSPH: the body force in x must be positive", dir);
-        return MC_EINPUT;
+        return msph_error_set(e, MSPH_EINPUT, NULL, 0, NULL,
+                              "%s/MICROSPH: the body force in x must be "
+                              "positive", dir);
     }
     r->c0 = sqrt(7.0 * r->B / r->rho0);
     r->eta2 = (0.1 * r->h) * (0.1 * r->h);
@@ -132,7 +134,7 @@ static int read_run(const char *dir, struct cyl_run *r, mc_error *e)
         r->wdp = 10.0 / (7.0 * pi * h * h) *
                  (1.0 - 1.5 * d * d + 0.75 * d * d * d);
     }
-    return MC_OK;
+    return MSPH_OK;
 }
 
 /* the run's kernel (spec algorithm.md 3, in double): W and F, grad W = F x */
@@ -273,30 +275,25 @@ static void profile_add(const struct cyl_run *r, const lf_file *p, double z0,
     }
 }
 
-static int cylinder(const char *dir, const char *outdir)
+static int cylinder(const char *dir, const char *outdir, msph_error *e)
 {
-    mc_error e;
     struct cyl_run r;
     double *times = NULL;
     int ntimes = 0;
-    if (read_run(dir, &r, &e) != MC_OK ||
-        rf_read_times(dir, &times, &ntimes, &e) != MC_OK) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return 2;
-    }
+    if (read_run(dir, &r, e) != MSPH_OK ||
+        rf_read_times(dir, &times, &ntimes, e) != MSPH_OK)
+        return e->status;
     int nf = rf_count_frames(dir);
     if (nf < 5 || ntimes < nf) {
-        fprintf(stderr, "msph-validate: %s: %d snapshots and %d DT lines "
-                "(need 5 or more, one DT line per snapshot)\n", dir, nf,
-                ntimes);
         free(times);
-        return 2;
+        return msph_error_set(e, MSPH_EINPUT, dir, 0, NULL,
+                              "%d snapshots and %d DT lines (need 5 or more, "
+                              "one DT line per snapshot)", nf, ntimes);
     }
     lf_file p;
-    if (rf_load_part(dir, 1, r.np, &p, &e) != MC_OK) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
+    if (rf_load_part(dir, 1, r.np, &p, e) != MSPH_OK) {
         free(times);
-        return 2;
+        return e->status;
     }
     /* container limits from the boundary particles (algorithm.md 17.1) */
     double zb0 = HUGE_VAL, zb1 = -HUGE_VAL;
@@ -324,18 +321,15 @@ static int cylinder(const char *dir, const char *outdir)
     int nw = 0;
     double sumD = 0.0, sumDz = 0.0, sumDc = 0.0, M = 0.0, umax = 0.0;
     long nlost = 0;
-    FILE *hist = vopen_data(outdir, "cylinder_history.dat", &e);
-    if (!hist) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return 2;
-    }
+    FILE *hist = vopen_data(outdir, "cylinder_history.dat", e);
+    if (!hist)
+        return e->status;
     fprintf(hist, "# t_s mean_u_m/s Dx/(F M) Dz/(F M) Dcyl/(F M) "
             "fluid_momentum_kg_m/s\n");
     for (int k = 1; k <= nf; k++) {
-        if (rf_load_part(dir, k, r.np, &p, &e) != MC_OK) {
-            fprintf(stderr, "msph-validate: %s\n", e.msg);
+        if (rf_load_part(dir, k, r.np, &p, e) != MSPH_OK) {
             fclose(hist);
-            return 2;
+            return e->status;
         }
         double m = 0.0, P = 0.0, um = 0.0;
         long lost = 0;
@@ -377,11 +371,9 @@ static int cylinder(const char *dir, const char *outdir)
     if (nw >= 2 && gsl_fit_linear(tw, 1, Pw, 1, nw, &c0, &c1f, &cov00, &cov01,
                                   &cov11, &sumsq) == 0)
         rate = c1f;
-    FILE *prof = vopen_data(outdir, "cylinder_profiles.dat", &e);
-    if (!prof) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return 2;
-    }
+    FILE *prof = vopen_data(outdir, "cylinder_profiles.dat", e);
+    if (!prof)
+        return e->status;
     fprintf(prof, "# x_m (from the container's left limit + xmin) "
             "u_at_z=0.05 u_at_z=0.1 (m/s, mean over the window; NaN: no "
             "fluid in the bin)\n");
@@ -414,11 +406,11 @@ static int cylinder(const char *dir, const char *outdir)
     vrow("cylinder", "drag_balance_rel_err", fabs(Dmean / FM - 1.0), 0.0,
          CY_TOL_DRAG);
     vrow("cylinder", "momentum_rate_rel", fabs(rate / FM), 0.0, CY_TOL_RATE);
-    return MC_OK;
+    return MSPH_OK;
 }
 
-int cmd_cylinder(int n, char **arg)
+int cmd_cylinder(int n, char **arg, msph_error *e)
 {
     (void)n;
-    return cylinder(arg[0], arg[1]);
+    return cylinder(arg[0], arg[1], e);
 }

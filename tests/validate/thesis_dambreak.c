@@ -40,6 +40,7 @@
  * the fluid particles within 0.1 a of the left wall (x <= 0.1 m: the three
  * lattice columns next to it); its RMS relative error over the reference
  * points within the run (no pass/fail). */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -60,13 +61,13 @@ struct series {
 };
 
 static int read_reference(const char *path, struct series *front,
-                          struct series *height, mc_error *e)
+                          struct series *height, msph_error *e)
 {
     FILE *f = fopen(path, "r");
-    if (!f) {
-        mc_seterr(e, "%s: cannot be read", path);
-        return MC_ENOENT;
-    }
+    if (!f)
+        return msph_error_set(e, errno == ENOENT ? MSPH_ENOENT : MSPH_EIO,
+                              path, 0, NULL, "cannot be read (%s)",
+                              strerror(errno));
     front->n = height->n = 0;
     char line[512];
     int ln = 0;
@@ -84,19 +85,20 @@ static int read_reference(const char *path, struct series *front,
         if (!s)
             continue;
         if (s->n == 64) {
-            mc_seterr(e, "%s line %d: more than 64 points", path, ln);
+            msph_error_set(e, MSPH_EINPUT, path, ln, NULL,
+                           "more than 64 points");
             fclose(f);
-            return MC_EINPUT;
+            return MSPH_EINPUT;
         }
         s->t[s->n] = t;
         s->v[s->n++] = v;
     }
     fclose(f);
     if (front->n < 2 || height->n < 2) {
-        mc_seterr(e, "%s: no front or height series", path);
-        return MC_EINPUT;
+        return msph_error_set(e, MSPH_EINPUT, path, 0, NULL,
+                              "no front or height series");
     }
-    return MC_OK;
+    return MSPH_OK;
 }
 
 /* front and back-wall height of one snapshot (columns x z u w rho p m) */
@@ -134,32 +136,28 @@ static double interp(const double *x, const double *y, int n, double xq)
     return y[k] + w * (y[k + 1] - y[k]);
 }
 
-static int dambreak(const char *dir, const char *outdir, const char *ref)
+static int dambreak(const char *dir, const char *outdir, const char *ref,
+                    msph_error *e)
 {
-    mc_error e;
     struct rf_indat in;
     struct series sf, sh;
     double *times = NULL;
     int ntimes = 0;
-    if (rf_read_indat(dir, &in, &e) != MC_OK ||
-        read_reference(ref, &sf, &sh, &e) != MC_OK ||
-        rf_read_times(dir, &times, &ntimes, &e) != MC_OK) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return 2;
-    }
+    if (rf_read_indat(dir, &in, e) != MSPH_OK ||
+        read_reference(ref, &sf, &sh, e) != MSPH_OK ||
+        rf_read_times(dir, &times, &ntimes, e) != MSPH_OK)
+        return e->status;
     int nframes = rf_count_frames(dir);
     if (nframes < 2 || ntimes < nframes) {
-        fprintf(stderr, "msph-validate: %s: %d snapshots and %d DT lines "
-                "(need 2 or more, one DT line per snapshot)\n",
-                dir, nframes, ntimes);
         free(times);
-        return 2;
+        return msph_error_set(e, MSPH_EINPUT, dir, 0, NULL,
+                              "%d snapshots and %d DT lines (need 2 or more, "
+                              "one DT line per snapshot)", nframes, ntimes);
     }
     lf_file p;
-    if (rf_load_ipart(dir, in.np, &p, &e) != MC_OK) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
+    if (rf_load_ipart(dir, in.np, &p, e) != MSPH_OK) {
         free(times);
-        return 2;
+        return e->status;
     }
     /* the walls: the x range of the boundary particles */
     double xw0 = HUGE_VAL, xw1 = -HUGE_VAL;
@@ -175,10 +173,9 @@ static int dambreak(const char *dir, const char *outdir, const char *ref)
     long lost = 0, maxlost = 0;
     double xf, eta;
     for (int k = 0; k < n; k++) {
-        if (k > 0 && rf_load_part(dir, k, in.np, &p, &e) != MC_OK) {
-            fprintf(stderr, "msph-validate: %s\n", e.msg);
+        if (k > 0 && rf_load_part(dir, k, in.np, &p, e) != MSPH_OK) {
             free(times), free(T), free(Z), free(tau), free(H);
-            return 2;
+            return e->status;
         }
         frame_measure(&p, in.nb, xw0, xw1, &xf, &eta, &lost);
         rf_free_part(&p);
@@ -198,14 +195,13 @@ static int dambreak(const char *dir, const char *outdir, const char *ref)
             DB_A, xw0, xw1, in.np - in.nb, Z[0] * DB_A, Z[0], 2.0 * H[0],
             nframes, times[nframes - 1], T[n - 1], maxlost);
 
-    FILE *df = vopen_data(outdir, "dambreak_sph.dat", &e);
-    FILE *dr = df ? vopen_data(outdir, "dambreak_ref.dat", &e) : NULL;
+    FILE *df = vopen_data(outdir, "dambreak_sph.dat", e);
+    FILE *dr = df ? vopen_data(outdir, "dambreak_ref.dat", e) : NULL;
     if (!dr) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
         if (df)
             fclose(df);
         free(times), free(T), free(Z), free(tau), free(H);
-        return 2;
+        return e->status;
     }
     fprintf(df, "# t_s T=t*sqrt(2g/a) Z=x_front/a tau=t*sqrt(g/a) H=eta/(2a)\n");
     for (int k = 0; k < n; k++)
@@ -262,11 +258,11 @@ static int dambreak(const char *dir, const char *outdir, const char *ref)
             "%.4f\n", m, rms, mh, mh > 0 ? sqrt(h2 / mh) : NAN);
     vrow("dambreak", "front_rms_rel_err", rms, 0.0, DB_TOL);
     free(times), free(T), free(Z), free(tau), free(H);
-    return MC_OK;
+    return MSPH_OK;
 }
 
-int cmd_dambreak(int n, char **arg)
+int cmd_dambreak(int n, char **arg, msph_error *e)
 {
     (void)n;
-    return dambreak(arg[0], arg[1], arg[2]);
+    return dambreak(arg[0], arg[1], arg[2], e);
 }

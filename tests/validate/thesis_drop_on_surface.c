@@ -150,12 +150,12 @@ static void find_surface(struct cloud *c, double dx, double dz)
 }
 
 static int load_cloud(const char *dir, int k, const struct rf_indat *in,
-                      struct cloud *c, mc_error *e)
+                      struct cloud *c, msph_error *e)
 {
     lf_file part;
     memset(c, 0, sizeof *c);
     int st = rf_load_part(dir, k, in->np, &part, e);
-    if (st != MC_OK)
+    if (st != MSPH_OK)
         return st;
     c->nb = in->nb;
     c->nf = in->np - in->nb;
@@ -182,7 +182,7 @@ static int load_cloud(const char *dir, int k, const struct rf_indat *in,
     }
     rf_free_part(&part);
     find_main(c, in->dx);
-    return MC_OK;
+    return MSPH_OK;
 }
 
 /* the circle fit, with a straight set of points (R = inf) taken as no fit */
@@ -363,22 +363,20 @@ static void measure_shape(struct cloud *c, const struct rf_indat *in,
             s->arc_r = s->theta_arc = 180.0;
 }
 
-int cmd_drop_on_surface(int narg, char **arg)
+int cmd_drop_on_surface(int narg, char **arg, msph_error *e)
 {
     const char *outdir = arg[0];
-    mc_error e;
     struct rf_indat in[NRUN];
     struct rf_microsph ms[NRUN];
     struct shape fin[NRUN];
-    int st = MC_OK;
+    int st = MSPH_OK;
     (void)narg;
-    FILE *fs = vopen_data(outdir, "drop_shapes.dat", &e),
-         *fc = vopen_data(outdir, "drop_caps.dat", &e),
-         *fw = vopen_data(outdir, "drop_width.dat", &e),
-         *fy = vopen_data(outdir, "drop_summary.dat", &e);
+    FILE *fs = vopen_data(outdir, "drop_shapes.dat", e),
+         *fc = vopen_data(outdir, "drop_caps.dat", e),
+         *fw = vopen_data(outdir, "drop_width.dat", e),
+         *fy = vopen_data(outdir, "drop_summary.dat", e);
     if (!fs || !fc || !fw || !fy) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        st = MC_ESYS;
+        st = e->status;
         goto done;
     }
     fprintf(fy, "# sigma W Wmax theta_cap theta_loc theta_arc height t_final\n");
@@ -386,26 +384,23 @@ int cmd_drop_on_surface(int narg, char **arg)
         const char *dir = arg[1 + r];
         double *t = NULL;
         int nt = 0;
-        if ((st = rf_read_indat(dir, &in[r], &e)) != MC_OK ||
-            (st = rf_read_microsph(dir, &ms[r], &e)) != MC_OK ||
-            (st = rf_read_times(dir, &t, &nt, &e)) != MC_OK) {
-            fprintf(stderr, "msph-validate: %s\n", e.msg);
+        if ((st = rf_read_indat(dir, &in[r], e)) != MSPH_OK ||
+            (st = rf_read_microsph(dir, &ms[r], e)) != MSPH_OK ||
+            (st = rf_read_times(dir, &t, &nt, e)) != MSPH_OK)
             goto done;
-        }
         if (r > 0 && !(ms[r].sigma > ms[r - 1].sigma)) {
-            fprintf(stderr, "msph-validate: %s: sigma %g does not rise above %g"
-                    " (give the runs in the order of rising sigma)\n", dir,
-                    ms[r].sigma, ms[r - 1].sigma);
+            st = msph_error_set(e, MSPH_EINPUT, dir, 0, NULL,
+                                "sigma %g does not rise above %g (give the "
+                                "runs in the order of rising sigma)",
+                                ms[r].sigma, ms[r - 1].sigma);
             free(t);
-            st = MC_EINPUT;
             goto done;
         }
         int nk = rf_count_frames(dir);
         if (nk < 1 || nk > nt) {
-            fprintf(stderr, "msph-validate: %s: %d snapshots, %d DT lines\n",
-                    dir, nk, nt);
+            st = msph_error_set(e, MSPH_EINPUT, dir, 0, NULL,
+                                "%d snapshots, %d DT lines", nk, nt);
             free(t);
-            st = MC_EINPUT;
             goto done;
         }
         /* the contact width against time (every snapshot) */
@@ -414,8 +409,7 @@ int cmd_drop_on_surface(int narg, char **arg)
         for (int k = 1; k <= nk; k++) {
             struct cloud c;
             struct shape s;
-            if ((st = load_cloud(dir, k, &in[r], &c, &e)) != MC_OK) {
-                fprintf(stderr, "msph-validate: %s\n", e.msg);
+            if ((st = load_cloud(dir, k, &in[r], &c, e)) != MSPH_OK) {
                 free(t);
                 goto done;
             }

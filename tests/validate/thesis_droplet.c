@@ -83,40 +83,36 @@ static const double shape_times[] = {0.0, 0.2, 0.6, 1.4};
 #define NSHAPES (int)(sizeof shape_times / sizeof shape_times[0])
 
 static int droplet_run(const char *dir, const char *outdir, int idx,
-                       int shapes, struct dfinal *r)
+                       int shapes, struct dfinal *r, msph_error *e)
 {
-    mc_error e;
     struct rf_indat in;
     struct rf_microsph ms;
     double *t = NULL;
     int nt = 0;
-    if (rf_read_indat(dir, &in, &e) != MC_OK ||
-        rf_read_microsph(dir, &ms, &e) != MC_OK ||
-        rf_read_times(dir, &t, &nt, &e) != MC_OK) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return MC_EINPUT;
-    }
+    if (rf_read_indat(dir, &in, e) != MSPH_OK ||
+        rf_read_microsph(dir, &ms, e) != MSPH_OK ||
+        rf_read_times(dir, &t, &nt, e) != MSPH_OK)
+        return e->status;
     int nf = rf_count_frames(dir);
     if (nf > nt)
         nf = nt;
     if (nf < 10) {
-        fprintf(stderr, "msph-validate: %s: %d snapshots, the droplet case "
-                "needs at least 10\n", dir, nf);
         free(t);
-        return MC_EINPUT;
+        return msph_error_set(e, MSPH_EINPUT, dir, 0, NULL,
+                              "%d snapshots, the droplet case needs at least "
+                              "10", nf);
     }
     char name[64];
     snprintf(name, sizeof name, "droplet_%d.dat", idx);
-    FILE *dat = vopen_data(outdir, name, &e);
+    FILE *dat = vopen_data(outdir, name, e);
     FILE *shp = NULL;
     if (dat && shapes)
-        shp = vopen_data(outdir, "droplet_shapes.dat", &e);
+        shp = vopen_data(outdir, "droplet_shapes.dat", e);
     if (!dat || (shapes && !shp)) {
         if (dat)
             fclose(dat);
         free(t);
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return MC_EINPUT;
+        return e->status;
     }
     int P = ms.coloured_phase;
     memset(r, 0, sizeof *r);
@@ -129,10 +125,10 @@ static int droplet_run(const char *dir, const char *outdir, int idx,
     r->t1 = t[nf - 1];
     double *win = malloc(sizeof(double) * nf);
     double sx = 0.0, sz = 0.0, se = 0.0, mach = 0.0;
-    int nwin = 0, ishape = 0, st = MC_OK;
+    int nwin = 0, ishape = 0, st = MSPH_OK;
     for (int k = 1; k <= nf; k++) {
         struct rf_frame f;
-        if ((st = rf_load_frame(dir, k, in.np, &f, &e)) != MC_OK)
+        if ((st = rf_load_frame(dir, k, in.np, &f, e)) != MSPH_OK)
             break;
         struct dmeas m;
         measure_frame(&f, &in, P, &m);
@@ -148,10 +144,11 @@ static int droplet_run(const char *dir, const char *outdir, int idx,
                     "max_speed/c0\n");
         }
         if (m.ndrop != r->ndrop || m.ndrop == 0) {
-            mc_seterr(&e, "%s snapshot %d: %ld particles of the drop (phase %d),"
-                      " %ld in the first", dir, k, m.ndrop, P, r->ndrop);
+            st = msph_error_set(e, MSPH_EINPUT, NULL, 0, NULL,
+                                "%s snapshot %d: %ld particles of the drop "
+                                "(phase %d), %ld in the first", dir, k,
+                                m.ndrop, P, r->ndrop);
             rf_free_frame(&f);
-            st = MC_EINPUT;
             break;
         }
         double tk = t[k - 1];
@@ -189,10 +186,9 @@ static int droplet_run(const char *dir, const char *outdir, int idx,
     if (shp)
         fclose(shp);
     free(t);
-    if (st != MC_OK) {
+    if (st != MSPH_OK) {
         free(win);
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return MC_EINPUT;
+        return e->status;
     }
     r->nwin = nwin;
     r->dx_ext = sx / nwin;
@@ -201,25 +197,24 @@ static int droplet_run(const char *dir, const char *outdir, int idx,
     r->spread = gsl_stats_max(win, 1, nwin) - gsl_stats_min(win, 1, nwin);
     r->mach = mach;
     free(win);
-    return MC_OK;
+    return MSPH_OK;
 }
 
-static int droplet(int n, char **arg)
+static int droplet(int n, char **arg, msph_error *e)
 {
     const char *outdir = arg[0];
     int nrun = n - 1;
     struct dfinal r[3];
     for (int i = 0; i < nrun; i++)
-        if (droplet_run(arg[1 + i], outdir, i + 1, i == nrun - 1, &r[i]) != MC_OK)
-            return MC_EINPUT;
-    mc_error e;
-    FILE *lab = vopen_data(outdir, "droplet_labels.gp", &e);
-    FILE *fin = lab ? vopen_data(outdir, "droplet_final.dat", &e) : NULL;
+        if (droplet_run(arg[1 + i], outdir, i + 1, i == nrun - 1, &r[i], e) !=
+            MSPH_OK)
+            return e->status;
+    FILE *lab = vopen_data(outdir, "droplet_labels.gp", e);
+    FILE *fin = lab ? vopen_data(outdir, "droplet_final.dat", e) : NULL;
     if (!fin) {
         if (lab)
             fclose(lab);
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return MC_EINPUT;
+        return e->status;
     }
     fprintf(lab, "nrun = %d\ndref = %.6f\nnshape = %d\n", nrun,
             r[nrun - 1].dref / r[nrun - 1].L, r[nrun - 1].nshape);
@@ -262,7 +257,7 @@ static int droplet(int n, char **arg)
      * 0.5 % in diameter; 1 % allows twice that.  A lost particle, a wrong
      * mass or a density drift fails it. */
     vrow("droplet", "area_diameter_rel_err", f->deq / f->dref - 1.0, 0.0, 0.01);
-    return MC_OK;
+    return MSPH_OK;
 }
 
 /* ---------------------------------------------------- interface profiles */
@@ -335,7 +330,7 @@ static double w1_integrand(double z, void *p)
     return cubic_w(hypot(a->x, z), a->h);
 }
 
-static int kref_init(struct kref *k, double h, mc_error *e)
+static int kref_init(struct kref *k, double h, msph_error *e)
 {
     k->h = h;
     k->du = 4.0 * h / NREF;
@@ -358,10 +353,11 @@ static int kref_init(struct kref *k, double h, mc_error *e)
     }
     gsl_integration_workspace_free(w);
     if (st != GSL_SUCCESS) {
-        mc_seterr(e, "reference profile of the cubic kernel: %s", gsl_strerror(st));
-        return MC_EINPUT;
+        return msph_error_set(e, MSPH_EINPUT, NULL, 0, NULL,
+                              "reference profile of the cubic kernel: %s",
+                              gsl_strerror(st));
     }
-    return MC_OK;
+    return MSPH_OK;
 }
 
 /* W1 at u by linear interpolation in the table (0 outside [-2h, 2h]) */
@@ -418,29 +414,23 @@ static int indat_kernel(const char *dir)
     return k;
 }
 
-static int profiles(const char *dir, const char *outdir)
+static int profiles(const char *dir, const char *outdir, msph_error *e)
 {
-    mc_error e;
     struct rf_indat in;
     struct rf_microsph ms;
     struct rf_frame f;
-    if (rf_read_indat(dir, &in, &e) != MC_OK ||
-        rf_read_microsph(dir, &ms, &e) != MC_OK) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return MC_EINPUT;
-    }
-    if (indat_kernel(dir) != 3) {
-        fprintf(stderr, "msph-validate: %s: kernel %d, the reference profiles "
-                "are those of the cubic spline (INDAT line 1 = 3)\n", dir,
-                indat_kernel(dir));
-        return MC_EINPUT;
-    }
+    if (rf_read_indat(dir, &in, e) != MSPH_OK ||
+        rf_read_microsph(dir, &ms, e) != MSPH_OK)
+        return e->status;
+    if (indat_kernel(dir) != 3)
+        return msph_error_set(e, MSPH_EINPUT, dir, 0, NULL,
+                              "kernel %d, the reference profiles are those of "
+                              "the cubic spline (INDAT line 1 = 3)",
+                              indat_kernel(dir));
     static struct kref kr;
-    if (kref_init(&kr, in.h, &e) != MC_OK ||
-        rf_load_frame(dir, 1, in.np, &f, &e) != MC_OK) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return MC_EINPUT;
-    }
+    if (kref_init(&kr, in.h, e) != MSPH_OK ||
+        rf_load_frame(dir, 1, in.np, &f, e) != MSPH_OK)
+        return e->status;
     int P = ms.coloured_phase;
     double h = in.h, dx = in.dx, dz = in.dz;
     /* the drop: its centre and side */
@@ -453,15 +443,13 @@ static int profiles(const char *dir, const char *outdir)
             nd++;
         }
     long nfl = in.np - in.nb;
-    FILE *fld = nd ? vopen_data(outdir, "profiles_field.dat", &e) : NULL;
+    FILE *fld = nd ? vopen_data(outdir, "profiles_field.dat", e) : NULL;
     if (!fld) {
         rf_free_frame(&f);
-        if (nd)
-            fprintf(stderr, "msph-validate: %s\n", e.msg);
-        else
-            fprintf(stderr, "msph-validate: %s: no particle of the coloured "
-                    "phase %d\n", dir, P);
-        return MC_EINPUT;
+        if (nd) /* vopen_data filled the record */
+            return e->status;
+        return msph_error_set(e, MSPH_EINPUT, dir, 0, NULL,
+                              "no particle of the coloured phase %d", P);
     }
     xc /= nd, zc /= nd;
     double L = sqrt(nd * dx * dz), half = 0.5 * L, fs = ms.sigma / (L * h);
@@ -499,17 +487,16 @@ static int profiles(const char *dir, const char *outdir)
     rf_free_frame(&f);
     nmid = sort_merge(mid, nmid, 0.25 * dx);
     ndia = sort_merge(dia, ndia, 0.25 * dx);
-    FILE *fm = vopen_data(outdir, "profiles_midline.dat", &e);
-    FILE *fd = fm ? vopen_data(outdir, "profiles_diagonal.dat", &e) : NULL;
-    FILE *fl = fd ? vopen_data(outdir, "profiles_labels.gp", &e) : NULL;
+    FILE *fm = vopen_data(outdir, "profiles_midline.dat", e);
+    FILE *fd = fm ? vopen_data(outdir, "profiles_diagonal.dat", e) : NULL;
+    FILE *fl = fd ? vopen_data(outdir, "profiles_labels.gp", e) : NULL;
     if (!fl) {
         if (fm)
             fclose(fm);
         if (fd)
             fclose(fd);
         free(mid), free(dia);
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return MC_EINPUT;
+        return e->status;
     }
     fprintf(fm, "# midline z = zc: (x - xc)/L colour |n|*h curvature*L "
             "|F|/(sigma/(L h)) flagged colour_ref |n|_ref*h\n");
@@ -616,13 +603,16 @@ static int profiles(const char *dir, const char *outdir)
      * sign error gives -1. */
     vrow("interface_profiles", "total_turning_over_2pi", turn / (2.0 * M_PI),
          1.0, 0.10);
-    return MC_OK;
+    return MSPH_OK;
 }
 
-int cmd_droplet(int n, char **arg) { return droplet(n, arg); }
+int cmd_droplet(int n, char **arg, msph_error *e)
+{
+    return droplet(n, arg, e);
+}
 
-int cmd_profiles(int n, char **arg)
+int cmd_profiles(int n, char **arg, msph_error *e)
 {
     (void)n;
-    return profiles(arg[0], arg[1]);
+    return profiles(arg[0], arg[1], e);
 }

@@ -73,13 +73,13 @@ static const double table6_R[4] = {INFINITY, 1.3872, 0.6647, 0.4603};
 
 /* adhesion_model and the beta of phase 1 from MICROSPH */
 static int read_adhesion(const char *dir, int *model, double *beta,
-                         mc_error *e)
+                         msph_error *e)
 {
     char path[1024], *text;
     long n;
     snprintf(path, sizeof path, "%s/MICROSPH", dir);
     int st = util_read_file(path, &text, &n, e);
-    if (st != MC_OK)
+    if (st != MSPH_OK)
         return st;
     int got = 0;
     for (char *p = text; p && *p; p = strchr(p, '\n') ? strchr(p, '\n') + 1 : NULL) {
@@ -90,10 +90,10 @@ static int read_adhesion(const char *dir, int *model, double *beta,
     }
     free(text);
     if (got != 3) {
-        mc_seterr(e, "%s: no adhesion_model or beta line", path);
-        return MC_EINPUT;
+        return msph_error_set(e, MSPH_EINPUT, path, 0, NULL,
+                              "no adhesion_model or beta line");
     }
-    return MC_OK;
+    return MSPH_OK;
 }
 
 struct menisc {
@@ -143,25 +143,25 @@ static void fit_side(struct run *r, const double *px, const double *pz,
     m->kappa = (outside ? 1.0 : -1.0) / m->R;
 }
 
-static int measure_run(struct run *r, mc_error *e)
+static int measure_run(struct run *r, msph_error *e)
 {
     struct rf_indat in;
     double *t = NULL;
     int nt, st;
-    if ((st = rf_read_indat(r->dir, &in, e)) != MC_OK ||
-        (st = read_adhesion(r->dir, &r->model, &r->beta, e)) != MC_OK ||
-        (st = rf_read_times(r->dir, &t, &nt, e)) != MC_OK)
+    if ((st = rf_read_indat(r->dir, &in, e)) != MSPH_OK ||
+        (st = read_adhesion(r->dir, &r->model, &r->beta, e)) != MSPH_OK ||
+        (st = rf_read_times(r->dir, &t, &nt, e)) != MSPH_OK)
         return st;
     int k = rf_count_frames(r->dir);
     if (k < 1 || k > nt) {
-        mc_seterr(e, "%s: %d snapshots, %d DT lines", r->dir, k, nt);
         free(t);
-        return MC_EINPUT;
+        return msph_error_set(e, MSPH_EINPUT, r->dir, 0, NULL,
+                              "%d snapshots, %d DT lines", k, nt);
     }
     r->t = t[k - 1];
     free(t);
     lf_file part;
-    if ((st = rf_load_part(r->dir, k, in.np, &part, e)) != MC_OK)
+    if ((st = rf_load_part(r->dir, k, in.np, &part, e)) != MSPH_OK)
         return st;
     r->H = 2.0 * in.h;
     r->dx = in.dx;
@@ -234,7 +234,7 @@ static int measure_run(struct run *r, mc_error *e)
         r->kappa = 0.5 * (r->side[0].kappa + r->side[1].kappa);
         r->R = r->kappa == 0.0 ? INFINITY : 1.0 / r->kappa;
     }
-    return MC_OK;
+    return MSPH_OK;
 }
 
 static void write_panel(FILE *fs, FILE *fc, const struct run *r)
@@ -276,27 +276,23 @@ static const char *fmt_R(double R, char *buf)
     return buf;
 }
 
-int cmd_parallel_plates(int narg, char **arg)
+int cmd_parallel_plates(int narg, char **arg, msph_error *e)
 {
     const char *outdir = arg[0];
-    int nrun = narg - 1, st = MC_OK;
+    int nrun = narg - 1, st = MSPH_OK;
     struct run run[MAXRUN];
-    mc_error e;
     memset(run, 0, sizeof run);
-    FILE *fs = vopen_data(outdir, "pp_shapes.dat", &e),
-         *fc = fs ? vopen_data(outdir, "pp_fits.dat", &e) : NULL,
-         *fy = fc ? vopen_data(outdir, "pp_summary.dat", &e) : NULL;
+    FILE *fs = vopen_data(outdir, "pp_shapes.dat", e),
+         *fc = fs ? vopen_data(outdir, "pp_fits.dat", e) : NULL,
+         *fy = fc ? vopen_data(outdir, "pp_summary.dat", e) : NULL;
     if (!fy) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        st = MC_ESYS;
+        st = e->status;
         goto done;
     }
     for (int r = 0; r < nrun; r++) {
         run[r].dir = arg[1 + r];
-        if ((st = measure_run(&run[r], &e)) != MC_OK) {
-            fprintf(stderr, "msph-validate: %s\n", e.msg);
+        if ((st = measure_run(&run[r], e)) != MSPH_OK)
             goto done;
-        }
         struct run *q = &run[r];
         char b1[32], b2[32], b3[32];
         double tab = NAN;

@@ -83,11 +83,11 @@ static int nearest(const struct prun *r, double t)
  * fluid within dz of mid-channel: the two middle rows); writes the
  * particles to dat when dat is not NULL */
 static int measure_snapshot(const char *dir, const struct prun *r, int k,
-                            FILE *dat, double *l2, double *uc, mc_error *e)
+                            FILE *dat, double *l2, double *uc, msph_error *e)
 {
     lf_file part;
     int st = rf_load_part(dir, k, r->in.np, &part, e);
-    if (st != MC_OK)
+    if (st != MSPH_OK)
         return st;
     double t = r->t[k - 1], num = 0.0, den = 0.0, usum = 0.0;
     long nc = 0, nout = 0;
@@ -118,38 +118,34 @@ static int measure_snapshot(const char *dir, const struct prun *r, int k,
         fprintf(stderr, CASE ": snapshot %d: %ld fluid particles outside the "
                 "plates\n", k, nout);
     if (den <= 0.0 || nc == 0) {
-        mc_seterr(e, "%s/PART_%04d: no fluid between the plates", dir, k);
-        return MC_EINPUT;
+        msph_error_set(e, MSPH_EINPUT, NULL, 0, NULL,
+                       "%s/PART_%04d: no fluid between the plates", dir, k);
+        return MSPH_EINPUT;
     }
     *l2 = sqrt(num / den);
     *uc = usum / nc;
-    return MC_OK;
+    return MSPH_OK;
 }
 
-static int poiseuille(const char *dir, const char *outdir)
+static int poiseuille(const char *dir, const char *outdir, msph_error *e)
 {
-    mc_error e;
     struct prun r = {0};
     struct rf_microsph ms;
     lf_file p1;
-    if (rf_read_indat(dir, &r.in, &e) != MC_OK ||
-        rf_read_microsph(dir, &ms, &e) != MC_OK ||
-        rf_read_times(dir, &r.t, &r.nt, &e) != MC_OK) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return 2;
-    }
+    if (rf_read_indat(dir, &r.in, e) != MSPH_OK ||
+        rf_read_microsph(dir, &ms, e) != MSPH_OK ||
+        rf_read_times(dir, &r.t, &r.nt, e) != MSPH_OK)
+        return e->status;
     r.F = ms.body_force[0];
     r.nf = rf_count_frames(dir);
     if (r.nf < 2 || r.nt < r.nf) {
-        fprintf(stderr, "msph-validate: %s: %d snapshots and %d DT lines\n",
-                dir, r.nf, r.nt);
         free(r.t);
-        return 2;
+        return msph_error_set(e, MSPH_EINPUT, dir, 0, NULL,
+                              "%d snapshots and %d DT lines", r.nf, r.nt);
     }
-    if (rf_load_part(dir, 1, r.in.np, &p1, &e) != MC_OK) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
+    if (rf_load_part(dir, 1, r.in.np, &p1, e) != MSPH_OK) {
         free(r.t);
-        return 2;
+        return e->status;
     }
     /* the plates: the inner layers of floor and ceiling */
     double zmid = 0.5 * r.in.vlz, zlo = -INFINITY, zhi = INFINITY;
@@ -162,43 +158,43 @@ static int poiseuille(const char *dir, const char *outdir)
     }
     rf_free_part(&p1);
     if (!isfinite(zlo) || !isfinite(zhi)) {
-        fprintf(stderr, "msph-validate: %s: no boundary particles %s "
-                "mid-height: the case needs a floor and a ceiling\n", dir,
-                isfinite(zlo) ? "above" : "below");
         free(r.t);
-        return 2;
+        return msph_error_set(e, MSPH_EINPUT, dir, 0, NULL,
+                              "no boundary particles %s mid-height: the case "
+                              "needs a floor and a ceiling",
+                              isfinite(zlo) ? "above" : "below");
     }
     r.zlo = zlo;
     r.l = zhi - zlo;
     r.nu = r.in.viscos;
     r.u0 = r.F * r.l * r.l / (8.0 * r.nu);
     if (!(r.F > 0.0) || !(r.nu > 0.0)) {
-        fprintf(stderr, "msph-validate: %s: body force F = %g and nu = %g "
-                "must be positive\n", dir, r.F, r.nu);
         free(r.t);
-        return 2;
+        return msph_error_set(e, MSPH_EINPUT, dir, 0, NULL,
+                              "body force F = %g and nu = %g must be positive",
+                              r.F, r.nu);
     }
     int ks = nearest(&r, T_STEADY), ke = nearest(&r, T_EARLY);
     /* the snapshots must lie within one output interval of the times */
     if (fabs(r.t[ks - 1] - T_STEADY) > r.in.out ||
         fabs(r.t[ke - 1] - T_EARLY) > r.in.out) {
-        fprintf(stderr, "msph-validate: %s: no snapshot near t = %g s or "
-                "t = %g s (snapshots %.4g .. %.4g s)\n", dir, T_EARLY,
-                T_STEADY, r.t[0], r.t[r.nf - 1]);
+        msph_error_set(e, MSPH_EINPUT, dir, 0, NULL,
+                       "no snapshot near t = %g s or t = %g s (snapshots "
+                       "%.4g .. %.4g s)", T_EARLY, T_STEADY, r.t[0],
+                       r.t[r.nf - 1]);
         free(r.t);
-        return 2;
+        return e->status;
     }
-    FILE *part = vopen_data(outdir, "poiseuille_particles.dat", &e);
-    FILE *ser = part ? vopen_data(outdir, "poiseuille_series.dat", &e) : NULL;
-    FILE *hist = ser ? vopen_data(outdir, "poiseuille_history.dat", &e) : NULL;
+    FILE *part = vopen_data(outdir, "poiseuille_particles.dat", e);
+    FILE *ser = part ? vopen_data(outdir, "poiseuille_series.dat", e) : NULL;
+    FILE *hist = ser ? vopen_data(outdir, "poiseuille_history.dat", e) : NULL;
     if (!hist) {
         if (part)
             fclose(part);
         if (ser)
             fclose(ser);
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
         free(r.t);
-        return 2;
+        return e->status;
     }
     fprintf(stderr, CASE ": plates at z = %.6g and %.6g m (l = %.6g m), F = %g "
             "m/s^2, nu = %g m^2/s, u0 = F l^2/(8 nu) = %.6g m/s, Re = u0 l/nu "
@@ -207,12 +203,12 @@ static int poiseuille(const char *dir, const char *outdir)
     fprintf(hist, "# t(s) L2 uc_sph/u0 uc_series/u0 (uc: mean u within dz of "
             "mid-channel)\n");
     double l2s = NAN, l2e = NAN, ucs = NAN;
-    int st = MC_OK;
-    for (int k = 1; k <= r.nf && st == MC_OK; k++) {
+    int st = MSPH_OK;
+    for (int k = 1; k <= r.nf && st == MSPH_OK; k++) {
         double l2, uc;
         FILE *dat = (k == ke || k == ks) ? part : NULL;
-        st = measure_snapshot(dir, &r, k, dat, &l2, &uc, &e);
-        if (st != MC_OK)
+        st = measure_snapshot(dir, &r, k, dat, &l2, &uc, e);
+        if (st != MSPH_OK)
             break;
         fprintf(hist, "%.6g %.6g %.6g %.6g\n", r.t[k - 1], l2, uc / r.u0,
                 series(0.5 * r.l, r.t[k - 1], r.F, r.nu, r.l) / r.u0);
@@ -234,10 +230,8 @@ static int poiseuille(const char *dir, const char *outdir)
     fclose(hist);
     double ts = r.t[ks - 1], te = r.t[ke - 1];
     free(r.t);
-    if (st != MC_OK) {
-        fprintf(stderr, "msph-validate: %s\n", e.msg);
-        return 2;
-    }
+    if (st != MSPH_OK)
+        return e->status;
     /* where the no-slip planes act: the width of the parabola with the
      * measured centre velocity, u_c = F l_eff^2/(8 nu) (informative) */
     double leff = sqrt(8.0 * r.nu * ucs / r.F);
@@ -260,11 +254,11 @@ static int poiseuille(const char *dir, const char *outdir)
      * while the sound crosses l in l/c0 = 0.22 s) moves no fluid in z and
      * adds no error of its own in this x-invariant flow */
     vrow(CASE, "l2_rel_err_t0.05", l2e, 0.0, 0.02);
-    return MC_OK;
+    return MSPH_OK;
 }
 
-int cmd_poiseuille(int n, char **arg)
+int cmd_poiseuille(int n, char **arg, msph_error *e)
 {
     (void)n;
-    return poiseuille(arg[0], arg[1]);
+    return poiseuille(arg[0], arg[1], e);
 }

@@ -1,9 +1,11 @@
 /* validate.c -- msph-validate, the measurements of make validate (issues 5
  * and 6, docs/validation.md): the command table, the summary rows and the
  * exit status (0 all rows PASS, 1 a row FAILs, 2 an input cannot be used
- * or the command line is wrong).  The measurements are in
+ * or the command line is wrong).  The measurements return a status and
+ * fill an msph_error; main alone prints it.  The measurements are in
  * microsph_cases.c (issue 5) and thesis_<case>.c (issue 6, the thesis test
  * cases of spec microsph.md 6). */
+#include <errno.h>
 #include <gsl/gsl_errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -25,13 +27,14 @@ void vrow(const char *cas, const char *metric, double value, double reference,
 
 int vfailures(void) { return nfail; }
 
-FILE *vopen_data(const char *outdir, const char *name, mc_error *e)
+FILE *vopen_data(const char *outdir, const char *name, msph_error *e)
 {
     char path[1024];
     snprintf(path, sizeof path, "%s/%s", outdir, name);
     FILE *f = fopen(path, "w");
     if (!f)
-        mc_seterr(e, "%s: cannot write", path);
+        msph_error_set(e, MSPH_EIO, path, 0, NULL, "cannot write (%s)",
+                       strerror(errno));
     return f;
 }
 
@@ -39,7 +42,7 @@ struct command {
     const char *name;
     int nmin, nmax; /* number of arguments */
     const char *args;
-    int (*fn)(int n, char **arg);
+    int (*fn)(int n, char **arg, msph_error *e);
 };
 
 static const struct command commands[] = {
@@ -69,8 +72,16 @@ int main(int argc, char **argv)
         int n = argc - 2;
         if (n < k->nmin || n > k->nmax)
             break;
-        if (k->fn(n, argv + 2) != MC_OK)
-            return 2;
+        msph_error e = {0};
+        if (k->fn(n, argv + 2, &e) != MSPH_OK) {
+            char line[1200];
+            if (e.status == MSPH_OK) /* a measurement that filled no record */
+                msph_error_set(&e, MSPH_EINPUT, NULL, 0, k->name,
+                               "cannot measure");
+            msph_error_format(&e, "msph-validate", line, sizeof line);
+            fprintf(stderr, "%s\n", line);
+            return 2; /* an input cannot be used, whatever the status */
+        }
         return nfail ? 1 : 0;
     }
     fprintf(stderr, "usage:\n");

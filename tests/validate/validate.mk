@@ -13,11 +13,12 @@ $(BUILD)/validate/%.o: tests/validate/%.c | $(DEPS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(CDEPFLAGS) $(CMP_CFLAGS) -DMSPH_XZ_KIND=4 -Itests/validate -Icompare $(PORT_INC) -c $< -o $@
 
-# the C solver's adhesion kernel (the ordinary code of its fat LTO object)
-# and msph-compare's readers of the legacy files
+# the C solver's adhesion kernel (the ordinary code of its fat LTO object),
+# msph-compare's readers of the legacy files and the error record
 $(BIN)/msph-validate: $(VAL_OBJ) $(BUILD)/src_c/xz4/adhesion_kernel.o \
                       $(BUILD)/compare/legacy_files.o $(BUILD)/compare/util.o \
-                      $(BUILD)/compat/io/fortran_format.o
+                      $(BUILD)/compat/io/fortran_format.o \
+                      $(BUILD)/compat/io/msph_error.o
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -fno-lto -o $@ $^ $(CMP_LIBS) -lm
 
