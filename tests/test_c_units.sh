@@ -31,20 +31,19 @@ for k in 4 8; do
 done
 
 # gfortran layouts: the same values through gfortran and through compat/io
-if built ref/fortran_format_ref fortran_format_test; then
-  "$U/ref/fortran_format_ref" > "$w/ffref.txt"
-  "$U/fortran_format_test" < "$w/ffref.txt" > "$w/fftest.txt"
-  n=$(wc -l < "$w/ffref.txt"); d=$(diff "$w/ffref.txt" "$w/fftest.txt" | grep -c '^<')
-  [ "$n" -gt 30000 ] && [ "$d" = 0 ] && pass "fortran_format: E16.8, ES13.7, list-directed REAL(4)/REAL(8) identical to gfortran ($n values)" ||
-    fail "fortran_format: $d of $n lines differ from gfortran (e.g. $(diff "$w/ffref.txt" "$w/fftest.txt" | sed -n 2p))"
-fi
-if built ref/fortran_read_ref fortran_read_test; then
-  "$U/ref/fortran_read_ref" > "$w/frref.txt"
-  "$U/fortran_read_test" < "$w/frref.txt" > "$w/frtest.txt"
-  n=$(wc -l < "$w/frref.txt"); d=$(diff "$w/frref.txt" "$w/frtest.txt" | grep -c '^<')
-  [ "$n" -gt 7000 ] && [ "$d" = 0 ] && pass "fortran_read: (E16.8) input identical to gfortran ($n fields)" ||
-    fail "fortran_read: $d of $n fields read differently from gfortran (e.g. $(diff "$w/frref.txt" "$w/frtest.txt" | sed -n 2p))"
-fi
+# vs_gfortran NAME MIN WHAT: ref/NAME_ref's lines fed to NAME_test must come
+# back unchanged, and there must be more than MIN of them
+vs_gfortran() {
+  local name=$1 min=$2 what=$3
+  built ref/${name}_ref ${name}_test || return
+  "$U/ref/${name}_ref" > "$w/$name.ref"
+  "$U/${name}_test" < "$w/$name.ref" > "$w/$name.out"
+  local n d; n=$(wc -l < "$w/$name.ref"); d=$(diff "$w/$name.ref" "$w/$name.out" | grep -c '^<')
+  [ "$n" -gt "$min" ] && [ "$d" = 0 ] && pass "$name: $what identical to gfortran ($n lines)" ||
+    fail "$name: $d of $n lines differ from gfortran (e.g. $(diff "$w/$name.ref" "$w/$name.out" | sed -n 2p))"
+}
+vs_gfortran fortran_format 30000 "E16.8, ES13.7, list-directed REAL(4)/REAL(8)"
+vs_gfortran fortran_read 7000 "(E16.8) input"
 
 # neighbour search against all pairs
 for k in 4 8; do
