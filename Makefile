@@ -6,7 +6,7 @@
 #   make test            build and run the whole test suite
 #   make check           build the C unit tests and run them
 #   make reference       regenerate the stored legacy outputs compare/reference/
-#   make list-modules    the modules that exist in legacy_f and in src_c
+#   make list-modules    every legacy_f routine's C twin (modules, header twins, others)
 #   make hybrid PORTED="a b"   legacy_f with those modules from src_c
 #   make bench           legacy_f against msph on the default dam break
 #   make test-sanitize   the C tests under AddressSanitizer + UBSan
