@@ -7,6 +7,7 @@
 #   make check           build the C unit tests and run them
 #   make reference       regenerate the stored legacy outputs compare/reference/
 #   make list-modules    the modules that exist in legacy_f and in src_c
+#   make bindings        write the generated Fortran bindings (build/compat/bind/gen/)
 #   make hybrid PORTED="a b"   legacy_f with those modules from src_c
 #   make bench           legacy_f against msph on the default dam break
 #   make test-sanitize   the C tests under AddressSanitizer + UBSan
@@ -18,7 +19,7 @@ BIN      := $(BUILD)/bin
 include config.mk
 
 .PHONY: all deps run test check unit-tests reference clean legacy_f list-modules hybrid \
-        hybrid-objects bench test-sanitize validate
+        hybrid-objects bindings bench test-sanitize validate
 .SECONDARY: $(BUILD)/legacy_f/xz4/precision_kind.2D $(BUILD)/legacy_f/xz8/precision_kind.2D
 .SECONDEXPANSION:
 # The dependency installer (tests/ensure_deps.sh) is a target of its own:
@@ -146,7 +147,10 @@ $(BUILD)/src_c/state/xz$(1)/%.o: src_c/state/%.c | $(DEPS)
 $(BUILD)/compat/bind/xz$(1)/%.o: compat/bind/%.c | $(DEPS)
 	@mkdir -p $$(@D)
 	$(CC) $(CFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(BIND_INC) -c $$< -o $$@
-$(BUILD)/compat/bind/fortran/xz$(1)/%.o: compat/bind/fortran/%.c | $(DEPS)
+$(BUILD)/compat/bind/gen/xz$(1)/%.o: $(BUILD)/compat/bind/gen/%.c | $(DEPS)
+	@mkdir -p $$(@D)
+	$(CC) $(CFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(BIND_INC) -c $$< -o $$@
+$(BUILD)/compat/bind/manual/xz$(1)/%.o: compat/bind/manual/%.c | $(DEPS)
 	@mkdir -p $$(@D)
 	$(CC) $(CFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(BIND_INC) -c $$< -o $$@
 endef
@@ -168,17 +172,27 @@ $(BIN)/msph: $(BUILD)/src_c/msph.o $(BUILD)/src_c/lto_xz4.o $(BUILD)/src_c/solve
 # A module is a legacy_f routine with a C twin of the same name in lower
 # case (viscosity_laminar+SPS_2D.f <-> viscosity_laminar_sps_2d.c).
 # make hybrid PORTED="a b" builds build/bin/SPHYSICS_2D_hybrid: legacy_f
-# with exactly those modules taken from src_c.  Each module's interop file
-# compat/bind/fortran/<m>.c holds weak definitions in both directions (Fortran
-# calling C, C calling Fortran); the link keeps the ones the composition
-# needs (docs/porting.md).
+# with exactly those modules taken from src_c.  Each module's binding
+# holds weak definitions in both directions (Fortran calling C, C calling
+# Fortran); the link keeps the ones the composition needs (docs/porting.md
+# "Bindings").  The bindings are written from one table of the modules'
+# signatures, compat/bind/modules.txt, by compat/bind/gen_bindings.awk into
+# build/compat/bind/gen/<m>.c, and rewritten when either changes; the few
+# that do more than pass arguments are marked manual there and are
+# compat/bind/manual/<m>.c.  tests/test_bindings.sh checks the table
+# against the modules.
 LF_PAIRS   := $(shell for f in $(LF_NAMES); do echo "$$f"; done | awk '{m = tolower($$0); gsub(/\+/, "_", m); print $$0 ":" m}')
 MODULES    := $(sort $(filter $(SC_NAMES),$(foreach p,$(LF_PAIRS),$(lastword $(subst :, ,$(p))))))
 PORTED     ?=
 BAD_PORTED := $(filter-out $(MODULES),$(PORTED))
+BIND_TABLE  := compat/bind/modules.txt
+BIND_GEN    := compat/bind/gen_bindings.awk
+BIND_MANUAL := $(shell awk -v list=manual -f $(BIND_GEN) $(BIND_TABLE))
+BIND_GEN_C  := $(patsubst %,$(BUILD)/compat/bind/gen/%.c,$(filter-out $(BIND_MANUAL),$(MODULES)))
+bind_obj     = $(foreach m,$(MODULES),$(BUILD)/compat/bind/$(if $(filter $(m),$(BIND_MANUAL)),manual,gen)/xz$(1)/$(m).o)
 hy_fortran  = $(foreach p,$(LF_PAIRS),$(if $(filter $(lastword $(subst :, ,$(p))),$(PORTED)),,$(BUILD)/legacy_f/xz$(1)/$(firstword $(subst :, ,$(p))).o))
 hy_obj      = $(call hy_fortran,$(1)) $(PORTED:%=$(BUILD)/src_c/xz$(1)/%.o) \
-              $(MODULES:%=$(BUILD)/compat/bind/fortran/xz$(1)/%.o) \
+              $(call bind_obj,$(1)) \
               $(BUILD)/compat/bind/xz$(1)/common_state.o $(BUILD)/src_c/state/xz$(1)/sph_state.o
 
 HYBRID_NAME ?= SPHYSICS_2D_hybrid
@@ -187,9 +201,17 @@ HY_DIR      = $(BUILD)/hybrid/$(HYBRID_NAME)
 list-modules:
 	@echo $(MODULES)
 
+# a module's generated binding, from its row of the table (a static
+# pattern rule: make must not chain it to other names)
+$(BIND_GEN_C): $(BUILD)/compat/bind/gen/%.c: $(BIND_TABLE) $(BIND_GEN)
+	@mkdir -p $(@D)
+	awk -v module=$* -f $(BIND_GEN) $(BIND_TABLE) > $@.tmp && mv $@.tmp $@ || { rm -f $@.tmp; exit 1; }
+
+bindings: $(BIND_GEN_C)
+
 # every object a hybrid can need, so that hybrids only link
 hybrid-objects: $(BUILD)/legacy_f/launcher.o $(LF4_OBJ) $(LF8_OBJ) $(call sc_obj,4) $(call sc_obj,8) \
-                $(foreach k,4 8,$(MODULES:%=$(BUILD)/compat/bind/fortran/xz$(k)/%.o) $(BUILD)/compat/bind/xz$(k)/common_state.o)
+                $(foreach k,4 8,$(call bind_obj,$(k)) $(BUILD)/compat/bind/xz$(k)/common_state.o)
 
 hybrid: $(DEPS) $(BUILD)/legacy_f/launcher.o $(call hy_obj,4) $(call hy_obj,8) $(COMPAT_OBJ)
 ifneq ($(BAD_PORTED),)
@@ -235,7 +257,7 @@ test-sanitize: $(DEPS)
 clean:
 	rm -rf $(BUILD)
 
--include $(wildcard $(BUILD)/*/*.d $(BUILD)/*/*/*.d $(BUILD)/*/*/*/*.d)
+-include $(wildcard $(BUILD)/*/*.d $(BUILD)/*/*/*.d $(BUILD)/*/*/*/*.d $(BUILD)/*/*/*/*/*.d)
 
 # make print-VAR: the value of a make variable (tests/test_layers.sh reads
 # the floors' include paths this way)

@@ -15,14 +15,16 @@ set -u
 cd "$REPO"
 w=$(tmpdir); trap 'rm -rf "$w"' EXIT
 
-# floor -> the folders its files may include from
+# floor -> the folders its files may include from (build/compat/bind/gen:
+# the generated bindings, checked when they have been built)
 declare -A ALLOW=(
   [compat/io]="compat/io"
   [src_c/state]="src_c/state compat/io"
   [src_c]="src_c src_c/state compat/io"
   [src_c/gen]="src_c/gen compat/io"
   [compat/bind]="compat/bind src_c src_c/state compat/io"
-  [compat/bind/fortran]="compat/bind/fortran compat/bind src_c src_c/state compat/io"
+  [compat/bind/manual]="compat/bind/manual compat/bind src_c src_c/state compat/io"
+  [build/compat/bind/gen]="compat/bind src_c src_c/state compat/io"
   [compare]="compare compat/io"
   [tests/validate]="tests/validate compare src_c src_c/state compat/io"
 )
