@@ -1,5 +1,5 @@
 /* common_state.h -- the solver state laid over legacy_f's COMMON blocks,
- * for the Fortran wrappers of hybrid builds (compat/bind/fortran/).
+ * for the Fortran bindings of hybrid builds (compat/bind/modules.txt).
  * Kind-dependent. */
 #ifndef MSPH_COMMON_STATE_H
 #define MSPH_COMMON_STATE_H

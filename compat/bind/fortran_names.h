@@ -1,7 +1,8 @@
 /* fortran_names.h -- how gfortran names the symbols of Fortran routines
  * and COMMON blocks: lower case with one trailing underscore, arguments by
- * reference.  The one place that knows it (the interop files in
- * compat/bind/fortran/ and compat/bind/common_2d.h use it). */
+ * reference.  The one place that knows it (the bindings, generated into
+ * build/compat/bind/gen/ or in compat/bind/manual/, and
+ * compat/bind/common_2d.h use it). */
 #ifndef MSPH_FORTRAN_NAMES_H
 #define MSPH_FORTRAN_NAMES_H
 
