@@ -128,8 +128,8 @@ BEGIN {
         n = split(rest, parts, ",")
         for (k = 1; k <= n; k++) {
             p = trim(parts[k])
-            # TYPE NAME: TYPE words and stars, NAME a C identifier
-            if (p !~ /^[A-Za-z_][A-Za-z0-9_ ]*[ *][A-Za-z_][A-Za-z0-9_]*$/) {
+            # TYPE NAME: TYPE words and stars (a pointer has one), NAME a C identifier
+            if (p !~ /^[A-Za-z_][A-Za-z0-9_ *]*[ *][A-Za-z_][A-Za-z0-9_]*$/) {
                 err(name ": parameter '" p "' is not TYPE NAME (arrays and the like need a manual binding)")
                 continue
             }
