@@ -1,0 +1,421 @@
+/* sph_fields.h -- the one description of the solver's shared state: every
+ * COMMON block of legacy_f/common.2D with its members, in the same order,
+ * each with its C type, its index range, its meaning and its unit.  The C
+ * declarations are made from these lists (plain X-macros):
+ *   src_c/state/sph_blocks.h   the structs of the scalar blocks
+ *   src_c/state/sph_state.h    the pointers of struct sph_state
+ *   src_c/state/sph_state.c    what msph allocates and frees
+ *   compat/bind/common_2d.h    the structs laid over the array blocks
+ *   compat/bind/common_state.c the pointers set into the COMMON blocks
+ * and tests/test_state_table.sh checks the lists against common.2D (blocks,
+ * members, order, types, ranges, layout) and that every field has its
+ * meaning and unit.  A change of common.2D is made here, once.
+ *
+ * A block list SPH_<BLOCK>(X) calls X(type, name, range, meaning, unit)
+ * per member:
+ *   type     int (Fortran integer), float (real), double (real*8), xz_t
+ *            (real(kind_p), the XZ kind of xz_kind.h)
+ *   name     the member's name, spelt as in common.2D's COMMON statement
+ *   range    one of the ranges below (SCALAR, PAR, NB, ...)
+ *   meaning  what the field holds (spec algorithm.md, deck-format.md,
+ *            microsph.md; "INDAT n" = line n of INDAT)
+ *   unit     SI; "-" for dimensionless numbers, counters, flags, choices
+ *            and indices.  2-D: masses are per unit depth (kg/m), volumes
+ *            are areas (m^2), W has 1/m^2.
+ * Arrays indexed by particle (1..np), boundary particle (1..nb) or cell
+ * start at 0 (element 0 unused), so that C indexes them with the Fortran
+ * index.  Kind-independent: xz_t appears only as a token here. */
+#ifndef MSPH_SPH_FIELDS_H
+#define MSPH_SPH_FIELDS_H
+
+/* the legacy capacities: P(fortran name, C name, value, meaning) */
+/* clang-format off */
+#define SPH_PARAMS(P)                                                        \
+    P(npar,        NPAR,        100000, "particles: np < NPAR")              \
+    P(nb_max,      NB_MAX,      12000,  "boundary particles: nb < NB_MAX")   \
+    P(nct_max,     NCT_MAX,     30000,  "cells")                             \
+    P(nplink_max,  NPLINK_MAX,  120,    "particles of one kind in one cell") \
+    P(nregion_max, NREGION_MAX, 32,     "Micro-SPH phase regions")           \
+    P(nphase_max,  NPHASE_MAX,  8,      "Micro-SPH phases")
+/* clang-format on */
+#define SPH_PARAM_ENUM(f, c, v, meaning) c = v,
+enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
+
+/* The index ranges.  For range R:
+ *   SPH_RANGE_R  the dimensions as common.2D declares them ("" for a scalar)
+ *   SPH_DIM_R    the C declarator of a block struct's member: Fortran's
+ *                column-major layout written as C arrays with the indices
+ *                reversed, so nc(c, kind) is nc[kind-1][c] and A_MLS(k, i)
+ *                is A_MLS[i][k-1]
+ *   SPH_FIRST_R  the subscripts of the first element (s->x = &b->x[0]...),
+ *                for the ranges of the array blocks */
+/* clang-format off */
+/* SCALAR: a single value */
+#define SPH_RANGE_SCALAR   ""
+#define SPH_DIM_SCALAR
+/* N3: 3 values, 1..3 */
+#define SPH_RANGE_N3       "3"
+#define SPH_DIM_N3         [3]
+/* DUMP: the dump steps, 1..64 */
+#define SPH_RANGE_DUMP     "64"
+#define SPH_DIM_DUMP       [NDUMP_MAX]
+/* REGION: per phase region, 1..nregion_max */
+#define SPH_RANGE_REGION   "nregion_max"
+#define SPH_DIM_REGION     [NREGION_MAX]
+/* REGION4: 4 values per phase region */
+#define SPH_RANGE_REGION4  "4,nregion_max"
+#define SPH_DIM_REGION4    [NREGION_MAX][4]
+/* PHASE: per phase, 1..nphase_max */
+#define SPH_RANGE_PHASE    "nphase_max"
+#define SPH_DIM_PHASE      [NPHASE_MAX]
+/* PAR: per particle */
+#define SPH_RANGE_PAR      "0:npar"
+#define SPH_DIM_PAR        [NPAR + 1]
+#define SPH_FIRST_PAR      [0]
+/* PAR6: 6 values per particle */
+#define SPH_RANGE_PAR6     "6,0:npar"
+#define SPH_DIM_PAR6       [NPAR + 1][6]
+#define SPH_FIRST_PAR6     [0][0]
+/* NB: per boundary particle */
+#define SPH_RANGE_NB       "0:nb_max"
+#define SPH_DIM_NB         [NB_MAX + 1]
+#define SPH_FIRST_NB       [0]
+/* CELL: per cell */
+#define SPH_RANGE_CELL     "0:nct_max"
+#define SPH_DIM_CELL       [NCT_MAX + 1]
+#define SPH_FIRST_CELL     [0]
+/* CELL2: per cell and kind */
+#define SPH_RANGE_CELL2    "0:nct_max,2"
+#define SPH_DIM_CELL2      [2][NCT_MAX + 1]
+#define SPH_FIRST_CELL2    [0][0]
+/* LINK: per slot of a cell list, cell and kind */
+#define SPH_RANGE_LINK     "0:nplink_max,0:nct_max,2"
+#define SPH_DIM_LINK       [2][NCT_MAX + 1][NPLINK_MAX + 1]
+#define SPH_FIRST_LINK     [0][0][0]
+/* clang-format on */
+
+/* ------------------------------------------------------------------------
+ * The blocks, in the order of common.2D.  S(block, member, LIST) for a
+ * block of scalars (and small fixed arrays): struct sph_<block>, reached
+ * as s-><member>; A(block, LIST) for a block of particle, boundary or cell
+ * arrays, each reached as s-><name> (struct common_<block> in hybrids). */
+/* clang-format off */
+#define SPH_BLOCKS(S, A)                     \
+    S(indat_i, ii, SPH_INDAT_I)              \
+    S(indat_r, ir, SPH_INDAT_R)              \
+    S(const_i, ci, SPH_CONST_I)              \
+    S(const_r, cr, SPH_CONST_R)              \
+    S(grid_i,  gi, SPH_GRID_I)               \
+    S(grid_r,  gr, SPH_GRID_R)               \
+    S(grid_d,  gd, SPH_GRID_D)               \
+    S(step_i,  si, SPH_STEP_I)               \
+    S(step_r,  sr, SPH_STEP_R)               \
+    A(part_xz,     SPH_PART_XZ)              \
+    A(part_r,      SPH_PART_R)               \
+    A(part_sps,    SPH_PART_SPS)             \
+    A(part_filter, SPH_PART_FILTER)          \
+    A(part_dump,   SPH_PART_DUMP)            \
+    A(part_bc,     SPH_PART_BC)              \
+    A(part_i,      SPH_PART_I)               \
+    A(cells,       SPH_CELLS)                \
+    S(msph_i,  mi, SPH_MSPH_I)               \
+    S(msph_r,  mr, SPH_MSPH_R)               \
+    A(msph_pi,     SPH_MSPH_PI)              \
+    A(msph_pr,     SPH_MSPH_PR)              \
+    S(dumps,   du, SPH_DUMPS)
+
+/* ---- run parameters read from INDAT (spec deck-format.md 6) ---- */
+#define SPH_INDAT_I(X) \
+    X(int, i_kernel,           SCALAR, "kernel: 1 Gaussian, 2 quadratic, 3 cubic spline, 5 Wendland quintic (INDAT 1)", "-") \
+    X(int, i_algorithm,        SCALAR, "time stepping: 1 predictor-corrector, 2 Verlet, 3 symplectic, 4 Beeman (INDAT 2)", "-") \
+    X(int, i_densityFilter,    SCALAR, "density filter: 0 none, 1 Shepard, 2 MLS (INDAT 3)", "-") \
+    X(int, i_viscos,           SCALAR, "viscosity: 1 artificial, 2 laminar, 3 laminar + SPS (INDAT 4)", "-") \
+    X(int, IBC,                SCALAR, "boundary condition: 1 Monaghan repulsive force, 2 Dalrymple dynamic particles (INDAT 5)", "-") \
+    X(int, i_periodicOBs,      N3,     "1: periodic in x, y, z (INDAT 6-8; only x is implemented)", "-") \
+    X(int, lattice,            SCALAR, "fluid lattice: 1 simple cubic, 2 body-centred (INDAT 9)", "-") \
+    X(int, i_EoS,              SCALAR, "equation of state: 1 Tait, 2 ideal gas, 3 Morris (INDAT 10)", "-") \
+    X(int, np,                 SCALAR, "number of particles, boundary ones first (INDAT 26)", "-") \
+    X(int, nb,                 SCALAR, "number of boundary particles, 1..nb (INDAT 27)", "-") \
+    X(int, nbf,                SCALAR, "number of fixed boundary particles, 1..nbf (INDAT 28)", "-") \
+    X(int, nbfm,               SCALAR, "last boundary particle with prescribed motion (Floating_Bodies.txt; 0 without floating bodies)", "-") \
+    X(int, ivar_dt,            SCALAR, "1: variable (CFL) time step (INDAT 29)", "-") \
+    X(int, i_restartRun,       SCALAR, "start: 0 new run, 1 restart, 2 new run with check-pointing, 3 restart with check-pointing (INDAT 37)", "-") \
+    X(int, i_kernelcorrection, SCALAR, "0 none, 1 kernel correction, 2 kernel-gradient correction (INDAT 40)", "-") \
+    X(int, iRiemannSolver,     SCALAR, "Riemann solver: 0 none, 1 conservative, 2 non-conservative (INDAT 41)", "-") \
+    X(int, iTVD,               SCALAR, "1: MUSCL reconstruction (INDAT 42)", "-") \
+    X(int, i_vort,             SCALAR, "1: write VORT_ files (INDAT 44)", "-") \
+    X(int, ndt_VerletPerform,  SCALAR, "Verlet: a mixing (Euler) step every N steps (INDAT 45)", "-") \
+    X(int, ndt_FilterPerform,  SCALAR, "density filter every N steps (INDAT 46)", "-") \
+    X(int, ndt_DBCPerform,     SCALAR, "Dalrymple boundary densities updated every N steps (INDAT 47)", "-")
+
+#define SPH_INDAT_R(X) \
+    X(float, h_SWL,      SCALAR, "still-water depth (INDAT 11)", "m") \
+    X(float, B,          SCALAR, "Tait pressure constant (INDAT 12)", "Pa") \
+    X(float, gamma,      SCALAR, "EoS exponent, 7 for Tait (INDAT 13)", "-") \
+    X(float, coef,       SCALAR, "sound-speed coefficient (INDAT 14)", "-") \
+    X(float, eps,        SCALAR, "XSPH coefficient, 0.5 (INDAT 15)", "-") \
+    X(float, rho0,       SCALAR, "reference density (INDAT 16)", "kg/m^3") \
+    X(float, viscos_val, SCALAR, "artificial viscosity alpha (i_viscos 1, -) or kinematic viscosity nu (m^2/s) (INDAT 17)", "- or m^2/s") \
+    X(float, visc_wall,  SCALAR, "Monaghan wall-friction viscosity (INDAT 18)", "m^2/s") \
+    X(float, vlx,        SCALAR, "box length in x (INDAT 19)", "m") \
+    X(float, vly,        SCALAR, "box length in y, 0 (INDAT 20)", "m") \
+    X(float, vlz,        SCALAR, "box length in z (INDAT 21)", "m") \
+    X(float, dx,         SCALAR, "particle spacing in x (INDAT 22)", "m") \
+    X(float, dy,         SCALAR, "particle spacing in y, 0 (INDAT 23)", "m") \
+    X(float, dz,         SCALAR, "particle spacing in z (INDAT 24)", "m") \
+    X(float, h,          SCALAR, "smoothing length (INDAT 25)", "m") \
+    X(float, dt,         SCALAR, "time step (INDAT 30; the current one with ivar_dt = 1)", "s") \
+    X(float, tmax,       SCALAR, "end time (INDAT 31)", "s") \
+    X(float, out,        SCALAR, "PART output interval (INDAT 32)", "s") \
+    X(float, trec_ini,   SCALAR, "first output time (INDAT 33)", "s") \
+    X(float, dtrec_det,  SCALAR, "DETPART interval (INDAT 34)", "s") \
+    X(float, t_sta_det,  SCALAR, "DETPART start time (INDAT 35)", "s") \
+    X(float, t_end_det,  SCALAR, "DETPART end time (INDAT 36)", "s") \
+    X(float, CFL_number, SCALAR, "CFL number (INDAT 38)", "-") \
+    X(float, TE0,        SCALAR, "initial thermal energy, ideal gas; not used (INDAT 39)", "J/kg") \
+    X(float, beta_lim,   SCALAR, "MUSCL limiter parameter (INDAT 43)", "-")
+
+/* ---- constants derived at start-up (algorithm.md 2, 3, 17.1) ---- */
+#define SPH_CONST_I(X) \
+    X(int, i_gamma,   SCALAR, "Tait exponent nint(gamma)", "-") \
+    X(int, i_tensile, SCALAR, "1: tensile correction (Gaussian and cubic kernels)", "-") \
+    X(int, nstart,    SCALAR, "first particle integrated: 1 (Dalrymple) or nb + 1 (Monaghan)", "-")
+
+#define SPH_CONST_R(X) \
+    X(float, cs0,         SCALAR, "reference sound speed c0 = sqrt(gamma B/rho0) (Tait only)", "m/s") \
+    X(float, vnorm_mass,  SCALAR, "mass factor m_f: 1 simple cubic, 0.5 body-centred", "-") \
+    X(float, ovbeta,      SCALAR, "1/beta_c, beta_c = coef/10 (Monaghan; else 0)", "-") \
+    X(float, ovbeta2,     SCALAR, "1/beta_c**2 (Monaghan; else 0)", "-") \
+    X(float, deltap,      SCALAR, "SPS spacing sqrt(dx**2 + dz**2)/2", "m") \
+    X(float, Smag,        SCALAR, "SPS Smagorinsky term (0.12 deltap)**2", "m^2") \
+    X(float, Blin,        SCALAR, "SPS constant (2/3) 0.0066 deltap**2", "m^2") \
+    X(float, pi,          SCALAR, "pi in single precision", "-") \
+    X(float, twopi,       SCALAR, "2 pi", "-") \
+    X(float, two_h,       SCALAR, "2h, the cell size", "m") \
+    X(float, four_h,      SCALAR, "4h", "m") \
+    X(float, six_h,       SCALAR, "6h", "m") \
+    X(float, h_100,       SCALAR, "h/100", "m") \
+    X(float, h_1000,      SCALAR, "h/1000", "m") \
+    X(float, hh,          SCALAR, "h**2", "m^2") \
+    X(float, fourh2,      SCALAR, "4h**2, the squared kernel support", "m^2") \
+    X(float, a1,          SCALAR, "kernel constant 1/pi (Gaussian) or 10/(7 pi) (quadratic, cubic)", "-") \
+    X(float, a2,          SCALAR, "kernel constant a1/h**2", "1/m^2") \
+    X(float, aa,          SCALAR, "kernel constant a1/h**3", "1/m^3") \
+    X(float, a24,         SCALAR, "cubic kernel a2/4", "1/m^2") \
+    X(float, c1,          SCALAR, "cubic kernel gradient -3 aa", "1/m^3") \
+    X(float, d1,          SCALAR, "cubic kernel gradient 9 aa/4", "1/m^3") \
+    X(float, c2,          SCALAR, "cubic kernel gradient -3 aa/4", "1/m^3") \
+    X(float, e1,          SCALAR, "quadratic kernel gradient 21 aa/20", "1/m^3") \
+    X(float, b1,          SCALAR, "quadratic kernel 21 a2/20", "1/m^2") \
+    X(float, f1,          SCALAR, "Gaussian kernel gradient -2 aa", "1/m^3") \
+    X(float, Awen,        SCALAR, "Wendland kernel 0.557/h**2", "1/m^2") \
+    X(float, Bwen,        SCALAR, "Wendland kernel gradient -2.7852/h**3", "1/m^3") \
+    X(float, adh,         SCALAR, "W(0) of the kernel", "1/m^2") \
+    X(float, Wdeltap,     SCALAR, "W(delta p) of the tensile correction", "1/m^2") \
+    X(float, od_Wdeltap,  SCALAR, "1/W(delta p)", "m^2") \
+    X(float, eta,         SCALAR, "0.1 h", "m") \
+    X(float, eta2,        SCALAR, "(0.1 h)**2, the singularity guard of r**2", "m^2") \
+    X(float, one_over_h,  SCALAR, "1/h", "1/m") \
+    X(float, one_over_2h, SCALAR, "1/(2h)", "1/m") \
+    X(float, grx,         SCALAR, "gravity x", "m/s^2") \
+    X(float, grz,         SCALAR, "gravity z, -9.81 (MICROSPH may change it)", "m/s^2")
+
+/* ---- cell grid and domain (algorithm.md 2 item 11, 11, 17.15) ---- */
+#define SPH_GRID_I(X) \
+    X(int, ncx,     SCALAR, "cells in x", "-") \
+    X(int, ncz,     SCALAR, "cells in z (grows with the fluid)", "-") \
+    X(int, nct,     SCALAR, "cells ncx ncz", "-") \
+    X(int, ncz_ini, SCALAR, "ncz at start-up", "-") \
+    X(int, nct_ini, SCALAR, "nct at start-up", "-")
+
+#define SPH_GRID_R(X) \
+    X(float, xmin,           SCALAR, "cell-grid origin x", "m") \
+    X(float, xmax,           SCALAR, "cell-grid limit x", "m") \
+    X(float, zmin,           SCALAR, "cell-grid origin z", "m") \
+    X(float, zmax,           SCALAR, "cell-grid limit z (grows above zcontrol)", "m") \
+    X(float, zcontrol,       SCALAR, "grid top at start-up, zmin + 2 ncz h", "m") \
+    X(float, zmax_ini,       SCALAR, "zmax at start-up, with its 0.1h margin (gate)", "m") \
+    X(float, xtrash,         SCALAR, "x of the parking place of lost particles, 2 xmax", "m") \
+    X(float, ztrash,         SCALAR, "z of the parking place of lost particles, 0", "m") \
+    X(float, xmax_container, SCALAR, "container x limit from the boundary particles (periodic: + m_f dx)", "m") \
+    X(float, xmin_container, SCALAR, "container x origin from the boundary particles", "m") \
+    X(float, zmin_container, SCALAR, "container z origin from the boundary particles", "m")
+
+#define SPH_GRID_D(X) \
+    X(double, xmax_container_double, SCALAR, "xmax_container in double, for periodic wrapping", "m") \
+    X(double, xmin_container_double, SCALAR, "xmin_container in double, for periodic wrapping", "m")
+
+/* ---- time stepping state ---- */
+#define SPH_STEP_I(X) \
+    X(int, itime,         SCALAR, "time-step counter n", "-") \
+    X(int, ngrab,         SCALAR, "PART file counter", "-") \
+    X(int, ngrabdet,      SCALAR, "DETPART file counter", "-") \
+    X(int, icount_DBC,    SCALAR, "Dalrymple boundary-density step counter", "-") \
+    X(int, icount_Verlet, SCALAR, "Verlet step counter", "-") \
+    X(int, i_DBCstep,     SCALAR, "1 on a step that updates the boundary densities", "-") \
+    X(int, iSnapshot,     SCALAR, "1 while the current step will write a PART file (vorticity sums)", "-") \
+    X(int, nlost,         SCALAR, "particles lost so far", "-")
+
+#define SPH_STEP_R(X) \
+    X(float, time,    SCALAR, "simulated time", "s") \
+    X(float, visc_dt, SCALAR, "viscous monitor: max over the pairs of (v.r)/(r**2 + eta2), reset every step", "1/s") \
+    X(float, dt1,     SCALAR, "last time-step limit from the accelerations", "s") \
+    X(float, dt2,     SCALAR, "last time-step limit from the sound speed and visc_dt", "s") \
+    X(float, dtnew,   SCALAR, "last time-step evaluation, CFL min(dt1, dt2)", "s") \
+    X(float, E_acc,   SCALAR, "time since the last ENERGY record", "s") \
+    X(float, D_acc,   SCALAR, "time since the last DETPART file", "s")
+
+/* ---- particle arrays, XZ kind ---- */
+#define SPH_PART_XZ(X) \
+    X(xz_t, xp, PAR, "position x", "m") \
+    X(xz_t, zp, PAR, "position z", "m") \
+    X(xz_t, xo, PAR, "position x at the start of the step", "m") \
+    X(xz_t, zo, PAR, "position z at the start of the step", "m")
+
+/* ---- particle arrays, REAL*4 ---- */
+#define SPH_PART_R(X) \
+    X(float, up,    PAR, "velocity x", "m/s") \
+    X(float, wp,    PAR, "velocity z", "m/s") \
+    X(float, rhop,  PAR, "density", "kg/m^3") \
+    X(float, p,     PAR, "pressure", "Pa") \
+    X(float, pm,    PAR, "mass", "kg/m") \
+    X(float, cs,    PAR, "sound speed", "m/s") \
+    X(float, pVol,  PAR, "volume m/rho", "m^2") \
+    X(float, TEp,   PAR, "thermal energy per unit mass", "J/kg") \
+    X(float, pr,    PAR, "p/rho**2", "Pa m^6/kg^2") \
+    X(float, ax,    PAR, "pair-loop sum: acceleration x, no gravity", "m/s^2") \
+    X(float, az,    PAR, "pair-loop sum: acceleration z, no gravity", "m/s^2") \
+    X(float, ar,    PAR, "pair-loop sum: density rate", "kg/(m^3 s)") \
+    X(float, aTE,   PAR, "pair-loop sum: thermal-energy rate", "W/kg") \
+    X(float, xcor,  PAR, "pair-loop sum: XSPH x", "m/s") \
+    X(float, zcor,  PAR, "pair-loop sum: XSPH z", "m/s") \
+    X(float, udot,  PAR, "acceleration x after the loop, with gravity and body force", "m/s^2") \
+    X(float, wdot,  PAR, "acceleration z after the loop, with gravity and body force", "m/s^2") \
+    X(float, rdot,  PAR, "density rate after the loop", "kg/(m^3 s)") \
+    X(float, TEdot, PAR, "thermal-energy rate after the loop", "W/kg") \
+    X(float, ux,    PAR, "XSPH velocity correction x, eps xcor", "m/s") \
+    X(float, wx,    PAR, "XSPH velocity correction z, eps zcor", "m/s") \
+    X(float, xdot,  PAR, "advection velocity x, up + ux", "m/s") \
+    X(float, zdot,  PAR, "advection velocity z, wp + wx", "m/s") \
+    X(float, uo,    PAR, "velocity x at the start of the step", "m/s") \
+    X(float, wo,    PAR, "velocity z at the start of the step", "m/s") \
+    X(float, rhoo,  PAR, "density at the start of the step", "kg/m^3") \
+    X(float, po,    PAR, "pressure at the start of the step", "Pa") \
+    X(float, TEo,   PAR, "thermal energy at the start of the step", "J/kg") \
+    X(float, um1,   PAR, "Verlet: velocity x of the previous step", "m/s") \
+    X(float, wm1,   PAR, "Verlet: velocity z of the previous step", "m/s") \
+    X(float, rhom1, PAR, "Verlet: density of the previous step", "kg/m^3") \
+    X(float, TEm1,  PAR, "Verlet: thermal energy of the previous step", "J/kg")
+
+/* velocity-gradient sums (algorithm.md 5.8, used by SPS), SPS stress
+ * divided by rho (6, 17.10), vorticity sums (5.9) */
+#define SPH_PART_SPS(X) \
+    X(float, dudx,   PAR, "velocity-gradient sum du/dx", "1/s") \
+    X(float, dudz,   PAR, "velocity-gradient sum du/dz", "1/s") \
+    X(float, dwdx,   PAR, "velocity-gradient sum dw/dx", "1/s") \
+    X(float, dwdz,   PAR, "velocity-gradient sum dw/dz", "1/s") \
+    X(float, tau_xx, PAR, "SPS stress xx (2 nu_t du/dx - k - b) divided by rho", "m^5/(kg s^2)") \
+    X(float, tau_xz, PAR, "SPS stress xz nu_t (du/dz + dw/dx) divided by rho", "m^5/(kg s^2)") \
+    X(float, tau_zz, PAR, "SPS stress zz (2 nu_t dw/dz - k - b) divided by rho", "m^5/(kg s^2)") \
+    X(float, vort_a, PAR, "vorticity sum of dw/dx; the vorticity is vort_a - vort_b", "1/s") \
+    X(float, vort_b, PAR, "vorticity sum of du/dz", "1/s")
+
+/* density-filter work arrays (algorithm.md 8, 17.14) */
+#define SPH_PART_FILTER(X) \
+    X(float, sum_wab,    PAR,  "Shepard sum of W V", "-") \
+    X(float, rhop_sum,   PAR,  "Shepard or MLS sum of m W: the filtered density", "kg/m^3") \
+    X(float, A_MLS,      PAR6, "MLS moment matrix, upper triangle a11 a12 a13 a22 a23 a33 in A_MLS(1..6, i) (C: A_MLS[6*i + k - 1])", "-, m, m, m^2, m^2, m^2") \
+    X(float, beta0_MLS,  PAR,  "MLS correction: constant term", "-") \
+    X(float, beta1x_MLS, PAR,  "MLS correction: x term", "1/m") \
+    X(float, beta1z_MLS, PAR,  "MLS correction: z term", "1/m")
+
+/* first-stage rates kept for the debugging dumps (dump_state_2D) */
+#define SPH_PART_DUMP(X) \
+    X(float, ax_dump, PAR, "first-stage ax", "m/s^2") \
+    X(float, az_dump, PAR, "first-stage az", "m/s^2") \
+    X(float, ar_dump, PAR, "first-stage ar", "kg/(m^3 s)")
+
+/* Monaghan boundary particles (algorithm.md 7.2) */
+#define SPH_PART_BC(X) \
+    X(float, xnb,         NB, "unit normal x", "-") \
+    X(float, znb,         NB, "unit normal z", "-") \
+    X(float, tnx,         NB, "unit tangent x", "-") \
+    X(float, tnz,         NB, "unit tangent z", "-") \
+    X(float, deltap_back, NB, "spacing to the previous boundary particle", "m") \
+    X(float, deltap_fwd,  NB, "spacing to the next boundary particle", "m")
+
+#define SPH_PART_I(X) \
+    X(int, iflag,    PAR, "1 inside the domain, 0 once lost", "-") \
+    X(int, iBP_prev, NB,  "Monaghan: the linked previous boundary particle (itself: none)", "-") \
+    X(int, iBP_next, NB,  "Monaghan: the linked next boundary particle (itself: none)", "-")
+
+/* ---- cell lists (algorithm.md 5.1): use sph_nc and sph_cell_list ---- */
+#define SPH_CELLS(X) \
+    X(int, nc,      CELL2, "nc(c, kind): particles of kind (1 boundary, 2 fluid) in cell c", "-") \
+    X(int, nc_keep, CELL,  "saved nc(c, 1) of the fixed boundary particles (keep_list_2D)", "-") \
+    X(int, ibox,    LINK,  "ibox(k, c, kind): their indices, ascending, k = 1..nc(c, kind)", "-")
+
+/* ---- Micro-SPH: surface tension and wettability (docs/microsph.md,
+ * spec microsph.md), from the run folder's MICROSPH file ---- */
+#define SPH_MSPH_I(X) \
+    X(int, i_microsph,       SCALAR, "1 when the run folder has a MICROSPH file", "-") \
+    X(int, nphase,           SCALAR, "number of phases", "-") \
+    X(int, icolour_phase,    SCALAR, "the coloured phase P", "-") \
+    X(int, i_adhesion_model, SCALAR, "adhesion kernel: 1 or 2 (thesis Eq. 21, 23)", "-") \
+    X(int, nregion,          SCALAR, "number of phase regions", "-") \
+    X(int, i_visc_phases,    SCALAR, "1 when the phases' viscosities differ", "-") \
+    X(int, iregion_phase,    REGION, "phase of region k", "-") \
+    X(int, iregion_kind,     REGION, "kind of region k: 1 rectangle, 2 circle", "-") \
+    X(int, iregion_line,     REGION, "MICROSPH line of region k", "-")
+
+#define SPH_MSPH_R(X) \
+    X(float, sigma_st,     SCALAR, "surface tension coefficient sigma", "N/m") \
+    X(float, eps_n,        SCALAR, "interface threshold: |n| > eps_n/h", "-") \
+    X(float, gamma_coh,    SCALAR, "fluid-fluid cohesion gamma", "m^4/(kg s^2) (model 1), m^5/(kg s^2) (model 2)") \
+    X(float, body_fx,      SCALAR, "body force per unit mass x", "m/s^2") \
+    X(float, body_fz,      SCALAR, "body force per unit mass z", "m/s^2") \
+    X(float, clabel_min,   SCALAR, "interface label interval of the colour, lower end (side files only)", "-") \
+    X(float, clabel_max,   SCALAR, "interface label interval of the colour, upper end", "-") \
+    X(float, visc_phase,   PHASE,  "kinematic viscosity of each phase", "m^2/s") \
+    X(float, beta_phase,   PHASE,  "wall adhesion beta of each phase", "m^4/(kg s^2) (model 1), m^5/(kg s^2) (model 2)") \
+    X(float, region_val,   REGION4, "region_val(1:4, k): xmin xmax zmin zmax (rectangle) or xc zc r 0 (circle)", "m") \
+    X(float, dt_capillary, SCALAR, "capillary time-step limit 0.25 sqrt(rho0 h**3/(2 pi sigma)) (0: none)", "s") \
+    X(float, dt_viscous,   SCALAR, "viscous time-step limit 0.125 h**2/nu_max (0: none)", "s") \
+    X(float, visc_pair,    SCALAR, "viscosity of the pair being computed (viscos_val in a legacy run)", "- or m^2/s") \
+    X(float, h_adh,        SCALAR, "adhesion support H = 2h", "m") \
+    X(float, adh_c1,       SCALAR, "adhesion kernel 1 constant 0.007/H**2", "1/m^2") \
+    X(float, adh_c2,       SCALAR, "adhesion kernel 2 constant (32/pi)/H**3", "1/m^3")
+
+/* per particle */
+#define SPH_MSPH_PI(X) \
+    X(int, iphase,      PAR, "phase (0 boundary)", "-") \
+    X(int, i_interface, PAR, "1 on the interface: |n| > eps_n/h", "-")
+
+#define SPH_MSPH_PR(X) \
+    X(float, colour,   PAR, "colour function", "-") \
+    X(float, anx,      PAR, "colour gradient n, x", "1/m") \
+    X(float, anz,      PAR, "colour gradient n, z", "1/m") \
+    X(float, anorm,    PAR, "|n|", "1/m") \
+    X(float, unx,      PAR, "unit normal x (0 off the interface)", "-") \
+    X(float, unz,      PAR, "unit normal z (0 off the interface)", "-") \
+    X(float, curv_num, PAR, "curvature numerator", "1/m") \
+    X(float, curv_den, PAR, "curvature denominator", "-") \
+    X(float, curv,     PAR, "curvature k", "1/m") \
+    X(float, fst_x,    PAR, "surface-tension force per unit volume x, sigma k n", "N/m^3") \
+    X(float, fst_z,    PAR, "surface-tension force per unit volume z", "N/m^3")
+
+/* ---- debugging dumps: steps at which dump_state_2D writes ---- */
+#define SPH_DUMPS(X) \
+    X(int, ndump,       SCALAR, "number of dump steps", "-") \
+    X(int, idump_steps, DUMP,   "the steps at which dump_state_2D writes", "-")
+/* clang-format on */
+
+/* The declarations the lists make (used by the headers named above):
+ *   SPH_MEMBER   type name[dims];  a member of a block struct
+ *   SPH_POINTER  type *name;       a pointer of struct sph_state
+ *   SPH_SKIP     nothing: for the kind of block a use leaves out */
+#define SPH_MEMBER(type, name, range, meaning, unit) type name SPH_DIM_##range;
+#define SPH_POINTER(type, name, range, meaning, unit) type *name;
+#define SPH_SKIP(...)
+
+#endif
