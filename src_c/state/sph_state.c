@@ -6,29 +6,16 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* the float arrays indexed by particle, listed once so that they are
- * allocated and freed together; returns their number (at most 64) */
-static int particle_floats(struct sph_state *s, float **list[64])
-{
-    float **a[] = {&s->up,         &s->wp,         &s->rhop,     &s->p,
-                   &s->pm,         &s->cs,         &s->pVol,     &s->TEp,
-                   &s->pr,         &s->ax,         &s->az,       &s->ar,
-                   &s->aTE,        &s->xcor,       &s->zcor,     &s->udot,
-                   &s->wdot,       &s->rdot,       &s->TEdot,    &s->ux,
-                   &s->wx,         &s->xdot,       &s->zdot,     &s->uo,
-                   &s->wo,         &s->rhoo,       &s->po,       &s->TEo,
-                   &s->um1,        &s->wm1,        &s->rhom1,    &s->TEm1,
-                   &s->dudx,       &s->dudz,       &s->dwdx,     &s->dwdz,
-                   &s->tau_xx,     &s->tau_xz,     &s->tau_zz,   &s->vort_a,
-                   &s->vort_b,     &s->sum_wab,    &s->rhop_sum, &s->beta0_MLS,
-                   &s->beta1x_MLS, &s->beta1z_MLS, &s->ax_dump,  &s->az_dump,
-                   &s->ar_dump,    &s->colour,     &s->anx,      &s->anz,
-                   &s->anorm,      &s->unx,        &s->unz,      &s->curv_num,
-                   &s->curv_den,   &s->curv,       &s->fst_x,    &s->fst_z};
-    int n = (int)(sizeof a / sizeof a[0]);
-    memcpy(list, a, sizeof a);
-    return n;
-}
+/* The number of elements msph allocates for an array of each index range
+ * of sph_fields.h, for n1 = np + 1 particles and b1 = nb + 1 boundary
+ * particles; 0 for the cell arrays, which sph_cells_reserve sizes and
+ * grows.  (The scalar ranges do not occur in array blocks.) */
+#define COUNT_PAR(n1, b1) (n1)
+#define COUNT_PAR6(n1, b1) (6 * (n1))
+#define COUNT_NB(n1, b1) (b1)
+#define COUNT_CELL(n1, b1) 0
+#define COUNT_CELL2(n1, b1) 0
+#define COUNT_LINK(n1, b1) 0
 
 int sph_state_init(struct sph_state *s)
 {
@@ -37,18 +24,9 @@ int sph_state_init(struct sph_state *s)
     if (s->own == NULL)
         return msph_error_set(&s->err, MSPH_ENOMEM, NULL, 0, NULL,
                               "out of memory");
-    s->ii = &s->own->ii;
-    s->ir = &s->own->ir;
-    s->ci = &s->own->ci;
-    s->cr = &s->own->cr;
-    s->gi = &s->own->gi;
-    s->gr = &s->own->gr;
-    s->gd = &s->own->gd;
-    s->si = &s->own->si;
-    s->sr = &s->own->sr;
-    s->du = &s->own->du;
-    s->mi = &s->own->mi;
-    s->mr = &s->own->mr;
+#define OWN_BLOCK(block, member, LIST) s->member = &s->own->member;
+    SPH_BLOCKS(OWN_BLOCK, SPH_SKIP)
+#undef OWN_BLOCK
     s->dynamic = 1;
     s->np_cap = -1;
     s->nb_cap = -1;
@@ -57,50 +35,26 @@ int sph_state_init(struct sph_state *s)
     return MSPH_OK;
 }
 
-static void free_particles(struct sph_state *s)
+/* frees every array of the array blocks sized by particles and boundary
+ * particles, and the cell arrays too when cells is 1 */
+static void free_arrays(struct sph_state *s, int cells)
 {
-    float **list[64];
-    int n = particle_floats(s, list);
-    for (int k = 0; k < n; k++) {
-        free(*list[k]);
-        *list[k] = NULL;
+#define FREE_ARRAY(type, name, range, meaning, unit)                           \
+    if (cells || COUNT_##range(1, 1) > 0) {                                    \
+        free(s->name);                                                         \
+        s->name = NULL;                                                        \
     }
-    free(s->xp);
-    free(s->zp);
-    free(s->xo);
-    free(s->zo);
-    free(s->A_MLS);
-    free(s->iflag);
-    free(s->iphase);
-    free(s->i_interface);
-    s->iphase = s->i_interface = NULL;
-    s->xp = s->zp = s->xo = s->zo = NULL;
-    s->A_MLS = NULL;
-    s->iflag = NULL;
-}
-
-static void free_boundary(struct sph_state *s)
-{
-    float **b[] = {&s->xnb, &s->znb,         &s->tnx,
-                   &s->tnz, &s->deltap_back, &s->deltap_fwd};
-    for (size_t k = 0; k < sizeof b / sizeof b[0]; k++) {
-        free(*b[k]);
-        *b[k] = NULL;
-    }
-    free(s->iBP_prev);
-    free(s->iBP_next);
-    s->iBP_prev = s->iBP_next = NULL;
+#define FREE_BLOCK(block, LIST) LIST(FREE_ARRAY)
+    SPH_BLOCKS(SPH_SKIP, FREE_BLOCK)
+#undef FREE_BLOCK
+#undef FREE_ARRAY
 }
 
 void sph_state_free(struct sph_state *s)
 {
     if (!s->dynamic)
         return;
-    free_particles(s);
-    free_boundary(s);
-    free(s->nc);
-    free(s->nc_keep);
-    free(s->ibox);
+    free_arrays(s, 1);
     free(s->own);
     memset(s, 0, sizeof *s);
 }
@@ -115,31 +69,18 @@ int sph_state_reserve(struct sph_state *s, int np, int nb)
                                   np, nb, s->np_cap, s->nb_cap);
         return MSPH_OK;
     }
-    free_particles(s);
-    free_boundary(s);
+    free_arrays(s, 0);
     size_t n1 = (size_t)np + 1, b1 = (size_t)nb + 1;
-    float **list[64];
-    int n = particle_floats(s, list);
     int fail = 0;
-    for (int k = 0; k < n; k++)
-        fail |= (*list[k] = calloc(n1, sizeof(float))) == NULL;
-    fail |= (s->xp = calloc(n1, sizeof(xz_t))) == NULL;
-    fail |= (s->zp = calloc(n1, sizeof(xz_t))) == NULL;
-    fail |= (s->xo = calloc(n1, sizeof(xz_t))) == NULL;
-    fail |= (s->zo = calloc(n1, sizeof(xz_t))) == NULL;
-    fail |= (s->A_MLS = calloc(6 * n1, sizeof(float))) == NULL;
-    fail |= (s->iflag = calloc(n1, sizeof(int))) == NULL;
-    fail |= (s->iphase = calloc(n1, sizeof(int))) == NULL;
-    fail |= (s->i_interface = calloc(n1, sizeof(int))) == NULL;
-    float **b[] = {&s->xnb, &s->znb,         &s->tnx,
-                   &s->tnz, &s->deltap_back, &s->deltap_fwd};
-    for (size_t k = 0; k < sizeof b / sizeof b[0]; k++)
-        fail |= (*b[k] = calloc(b1, sizeof(float))) == NULL;
-    fail |= (s->iBP_prev = calloc(b1, sizeof(int))) == NULL;
-    fail |= (s->iBP_next = calloc(b1, sizeof(int))) == NULL;
+#define ALLOC_ARRAY(type, name, range, meaning, unit)                          \
+    if (COUNT_##range(n1, b1) > 0)                                             \
+        fail |= (s->name = calloc(COUNT_##range(n1, b1), sizeof(type))) == NULL;
+#define ALLOC_BLOCK(block, LIST) LIST(ALLOC_ARRAY)
+    SPH_BLOCKS(SPH_SKIP, ALLOC_BLOCK)
+#undef ALLOC_BLOCK
+#undef ALLOC_ARRAY
     if (fail) {
-        free_particles(s);
-        free_boundary(s);
+        free_arrays(s, 0);
         return msph_error_set(&s->err, MSPH_ENOMEM, NULL, 0, NULL,
                               "out of memory for %d particles", np);
     }

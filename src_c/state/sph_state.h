@@ -15,58 +15,25 @@
 #include "sph_blocks.h"
 #include "xz_kind.h"
 
+/* The members made from the table (sph_fields.h): a block of scalars is
+ * reached through a pointer to its struct (s->ii->np, s->cr->eta2); an
+ * array block gives one pointer per array, with its type (xz_t *xp,
+ * float *up, int *iflag, ...; sph_fields.h has each one's meaning and
+ * unit).  Particle arrays hold 1..np, boundary arrays 1..nb; the cell
+ * arrays (nc, nc_keep, ibox) are read through the accessors below. */
+#define SPH_SCALAR_STORAGE(block, member, LIST) struct sph_##block member;
+#define SPH_SCALAR_POINTER(block, member, LIST) struct sph_##block *member;
+#define SPH_ARRAY_POINTERS(block, LIST) LIST(SPH_POINTER)
+
 struct sph_scalars { /* storage of the scalar blocks in msph */
-    struct sph_indat_i ii;
-    struct sph_indat_r ir;
-    struct sph_const_i ci;
-    struct sph_const_r cr;
-    struct sph_grid_i gi;
-    struct sph_grid_r gr;
-    struct sph_grid_d gd;
-    struct sph_step_i si;
-    struct sph_step_r sr;
-    struct sph_dumps du;
-    struct sph_msph_i mi;
-    struct sph_msph_r mr;
+    SPH_BLOCKS(SPH_SCALAR_STORAGE, SPH_SKIP)
 };
 
 struct sph_state {
-    /* scalar blocks (common.2D, same names) */
-    struct sph_indat_i *ii;
-    struct sph_indat_r *ir;
-    struct sph_const_i *ci;
-    struct sph_const_r *cr;
-    struct sph_grid_i *gi;
-    struct sph_grid_r *gr;
-    struct sph_grid_d *gd;
-    struct sph_step_i *si;
-    struct sph_step_r *sr;
-    struct sph_dumps *du;
-    struct sph_msph_i *mi; /* Micro-SPH options (/msph_i/, /msph_r/) */
-    struct sph_msph_r *mr;
-
-    /* particle arrays, index 1..np (COMMON /part_xz/, /part_r/, ...) */
-    xz_t *xp, *zp, *xo, *zo;
-    float *up, *wp, *rhop, *p, *pm, *cs, *pVol, *TEp, *pr;
-    float *ax, *az, *ar, *aTE, *xcor, *zcor;
-    float *udot, *wdot, *rdot, *TEdot, *ux, *wx, *xdot, *zdot;
-    float *uo, *wo, *rhoo, *po, *TEo, *um1, *wm1, *rhom1, *TEm1;
-    float *dudx, *dudz, *dwdx, *dwdz, *tau_xx, *tau_xz, *tau_zz;
-    float *vort_a, *vort_b;
-    float *sum_wab, *rhop_sum;
-    float *A_MLS; /* 6 per particle: A_MLS[6*i + k - 1], k = 1..6 */
-    float *beta0_MLS, *beta1x_MLS, *beta1z_MLS;
-    float *ax_dump, *az_dump, *ar_dump;
-    int *iflag;
-    /* Micro-SPH per particle (COMMON /msph_pi/, /msph_pr/) */
-    int *iphase, *i_interface;
-    float *colour, *anx, *anz, *anorm, *unx, *unz;
-    float *curv_num, *curv_den, *curv, *fst_x, *fst_z;
-    /* boundary arrays, index 1..nb (COMMON /part_bc/, /part_i/) */
-    float *xnb, *znb, *tnx, *tnz, *deltap_back, *deltap_fwd;
-    int *iBP_prev, *iBP_next;
-    /* cell lists (COMMON /cells/): use the accessors below */
-    int *nc, *nc_keep, *ibox;
+    /* the scalar blocks: struct sph_indat_i *ii, ... (SPH_BLOCKS) */
+    SPH_BLOCKS(SPH_SCALAR_POINTER, SPH_SKIP)
+    /* the arrays of the array blocks, in the order of common.2D */
+    SPH_BLOCKS(SPH_SKIP, SPH_ARRAY_POINTERS)
 
     int np_cap;     /* particle arrays hold indices 0..np_cap */
     int nb_cap;     /* boundary arrays hold indices 0..nb_cap */
