@@ -3,11 +3,12 @@
 # defines the floors' include paths and the objects of the port; flags from
 # config.mk (UNIT_CFLAGS: warnings are errors), dependency tracking as
 # for the programs.  The scripts tests/test_c_units.sh,
-# tests/test_c_fortran_format_more.sh and tests/test_c_deck_reader.sh only
-# run what is built here (build/tests/).
+# tests/test_c_fortran_format_more.sh, tests/test_c_deck_reader.sh and
+# tests/test_state_table.sh only run what is built here (build/tests/).
 UT      := $(BUILD)/tests
 UT_KIND := $(foreach k,4 8,$(UT)/xz$(k)/test_kernels_eos $(UT)/xz$(k)/test_allpairs \
-             $(UT)/xz$(k)/test_msph_allpairs $(UT)/xz$(k)/common_layout)
+             $(UT)/xz$(k)/test_msph_allpairs $(UT)/xz$(k)/common_layout \
+             $(UT)/xz$(k)/state_table)
 UT_IO   := $(UT)/fortran_format_test $(UT)/fortran_read_test $(UT)/fortran_format_more_test \
            $(UT)/deck_c
 UT_REF  := $(UT)/ref/fortran_format_ref $(UT)/ref/fortran_read_ref $(UT)/ref/fortran_format_more_ref \
@@ -56,6 +57,9 @@ $(UT)/xz$(1)/%.o: tests/unit/%.c | $(DEPS)
 $(UT)/xz$(1)/common_layout_c.o: tests/unit/common_layout.c | $(DEPS)
 	@mkdir -p $$(@D)
 	$(CC) $(UNIT_CFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(BIND_INC) -c $$< -o $$@
+$(UT)/xz$(1)/state_table.o: tests/unit/state_table.c | $(DEPS)
+	@mkdir -p $$(@D)
+	$(CC) $(UNIT_CFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(BIND_INC) -c $$< -o $$@
 $(UT)/xz$(1)/common_layout_f.o: tests/unit/common_layout.f $(LF_INC) $(BUILD)/legacy_f/xz$(1)/precision_kind.2D | $(DEPS)
 	@mkdir -p $$(@D)
 	$(FC) -O0 -I$(BUILD)/legacy_f/xz$(1) -Ilegacy_f -c $$< -o $$@
@@ -71,6 +75,8 @@ $(UT)/xz$(1)/test_msph_allpairs: $(UT)/xz$(1)/test_msph_allpairs.o \
 $(UT)/xz$(1)/test_pair_symmetry: $(UT)/xz$(1)/test_pair_symmetry.o \
     $(filter-out %/msph_solve.o,$(call sc_obj,$(1))) $(IO_OBJ)
 	$(CC) $(UNIT_CFLAGS) -fno-lto -o $$@ $$^ -lm
+$(UT)/xz$(1)/state_table: $(UT)/xz$(1)/state_table.o
+	$(CC) $(UNIT_CFLAGS) -o $$@ $$^
 $(UT)/xz$(1)/common_layout: $(UT)/xz$(1)/common_layout_f.o $(UT)/xz$(1)/common_layout_c.o \
     $(BUILD)/compat/bind/xz$(1)/common_state.o $(BUILD)/compat/io/msph_error.o
 	$(FC) -o $$@ $$^
