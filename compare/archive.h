@@ -3,8 +3,8 @@
  * as compressed 2-D datasets with their kind, columns, time, step and XZ
  * kind as attributes, every other file as bytes; unpacking gives back
  * every file byte for byte. */
-#ifndef MSPH_COMPARE_ARCHIVE_H
-#define MSPH_COMPARE_ARCHIVE_H
+#ifndef MSPH_ARCHIVE_H
+#define MSPH_ARCHIVE_H
 
 #include "legacy_files.h"
 #include "util.h"
@@ -50,4 +50,4 @@ int ar_describe(ar_reader *r, int i, char *line, int linesz,
                 msph_error *e);
 void ar_close(ar_reader *r);
 
-#endif
+#endif /* MSPH_ARCHIVE_H */

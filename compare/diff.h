@@ -3,8 +3,8 @@
  * numbers within ULP / absolute / relative / envelope tolerances in the
  * numeric modes, per column the largest absolute difference, the largest
  * ULP distance, RMS and mean of the differences (GSL) and the worst row. */
-#ifndef MSPH_COMPARE_DIFF_H
-#define MSPH_COMPARE_DIFF_H
+#ifndef MSPH_DIFF_H
+#define MSPH_DIFF_H
 
 #include "envelope.h"
 #include "legacy_files.h"
@@ -71,4 +71,4 @@ int diff_files(const char *name, const lf_file *ref, const lf_file *test,
 long diff_ulp_float(float a, float b);
 long diff_ulp_double(double a, double b);
 
-#endif
+#endif /* MSPH_DIFF_H */

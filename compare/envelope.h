@@ -6,8 +6,8 @@
  * row per frame "FRAME v... [rel: ...]" (the rel part is ignored).  A
  * later line "frame COL..." starts a new header for the rows below it
  * (e.g. the columns of the Micro-SPH side files for CPART_nnnn rows). */
-#ifndef MSPH_COMPARE_ENVELOPE_H
-#define MSPH_COMPARE_ENVELOPE_H
+#ifndef MSPH_ENVELOPE_H
+#define MSPH_ENVELOPE_H
 
 #include "util.h"
 
@@ -39,4 +39,4 @@ const env_row *env_find(const envelope *env, const char *frame);
 int env_column(const envelope *env, const env_row *r, const char *name);
 void env_free(envelope *env);
 
-#endif
+#endif /* MSPH_ENVELOPE_H */

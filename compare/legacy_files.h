@@ -4,8 +4,8 @@
  * recognised by file name, their columns, parsing, and writers that give
  * back the exact text (gfortran E16.8, I3, I8 and REAL(4) list-directed
  * fields). */
-#ifndef MSPH_COMPARE_LEGACY_FILES_H
-#define MSPH_COMPARE_LEGACY_FILES_H
+#ifndef MSPH_LEGACY_FILES_H
+#define MSPH_LEGACY_FILES_H
 
 #include "util.h"
 
@@ -91,4 +91,4 @@ int lf_folder_xz(const char *dir, int *xz, char *source, int sourcesz);
 int lf_frames_lookup(const char *text, long n, const char *name, long *step,
                      double *time);
 
-#endif
+#endif /* MSPH_LEGACY_FILES_H */

@@ -2,8 +2,8 @@
  * line per file (a column table for files that differ), the first
  * difference in step order and, last, one verdict line; or the same as
  * one JSON object.  Also gives the exit status of the comparison. */
-#ifndef MSPH_COMPARE_REPORT_H
-#define MSPH_COMPARE_REPORT_H
+#ifndef MSPH_REPORT_H
+#define MSPH_REPORT_H
 
 #include <stdio.h>
 
@@ -37,4 +37,4 @@ int report_verdict(const report *rp, char *line, int linesz);
 void report_text(FILE *out, const report *rp);
 void report_json(FILE *out, const report *rp);
 
-#endif
+#endif /* MSPH_REPORT_H */

@@ -2,8 +2,8 @@
  * sub-folders), a single legacy file, or an archive made by --pack
  * (docs/compare.md "Inputs").  Lists its files in step order, loads one
  * file at a time, and knows the XZ kind of the run. */
-#ifndef MSPH_COMPARE_SOURCE_H
-#define MSPH_COMPARE_SOURCE_H
+#ifndef MSPH_SOURCE_H
+#define MSPH_SOURCE_H
 
 #include "archive.h"
 #include "legacy_files.h"
@@ -36,4 +36,4 @@ const char *src_type_label(src_type t);
 void src_sort(strlist *names);   /* step order, see lf_order_key */
 void src_close(source *s);
 
-#endif
+#endif /* MSPH_SOURCE_H */

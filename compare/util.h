@@ -12,8 +12,8 @@
  *   MSPH_EIO     a file or folder cannot be opened, read or written, or
  *                HDF5 cannot store the archive
  *   MSPH_ENOMEM  out of memory (msph-compare stops comparing) */
-#ifndef MSPH_COMPARE_UTIL_H
-#define MSPH_COMPARE_UTIL_H
+#ifndef MSPH_UTIL_H
+#define MSPH_UTIL_H
 
 #include <stdio.h>
 
@@ -57,4 +57,4 @@ const char *util_basename(const char *path);
 /* printable, quoted copy of at most 40 characters of s[0..n) */
 void util_quote(const char *s, long n, char *out, int outsz);
 
-#endif
+#endif /* MSPH_UTIL_H */

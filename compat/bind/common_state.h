@@ -15,4 +15,4 @@ struct sph_state *msph_common_state(void);
  * stops the program with exit status 1, as legacy_f does */
 void msph_common_check(int status);
 
-#endif
+#endif /* MSPH_COMMON_STATE_H */

@@ -8,4 +8,4 @@
 
 #define FORTRAN_NAME(lower) lower##_
 
-#endif
+#endif /* MSPH_FORTRAN_NAMES_H */

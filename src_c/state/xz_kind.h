@@ -14,4 +14,4 @@ typedef float xz_t;
 #error "compile the solver modules with -DMSPH_XZ_KIND=4 or -DMSPH_XZ_KIND=8"
 #endif
 
-#endif
+#endif /* MSPH_XZ_KIND_H */

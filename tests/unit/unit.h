@@ -32,4 +32,4 @@ static inline void check_true(const char *name, int ok, const char *detail)
     }
 }
 
-#endif
+#endif /* MSPH_UNIT_H */

@@ -4,8 +4,8 @@
  * their side files CPART_nnnn, parsed with msph-compare's readers
  * (compare/legacy_files.h).  The readers return an msph_status and fill
  * the msph_error (compat/io/msph_error.h) naming the file and line. */
-#ifndef MSPH_VALIDATE_RUN_FOLDER_H
-#define MSPH_VALIDATE_RUN_FOLDER_H
+#ifndef MSPH_RUN_FOLDER_H
+#define MSPH_RUN_FOLDER_H
 
 #include "legacy_files.h"
 
@@ -82,4 +82,4 @@ static inline const double *rf_row(const lf_file *t, long i)
     return t->v + (i - 1) * t->ncols;
 }
 
-#endif
+#endif /* MSPH_RUN_FOLDER_H */

@@ -2,8 +2,8 @@
  * validate (issue 6, docs/validation.md): a circle fitted to particle
  * positions (drop_on_surface: contact angles; parallel_plates: meniscus
  * radii) and the largest connected set of particles (the main drop). */
-#ifndef MSPH_VALIDATE_SHAPE_FIT_H
-#define MSPH_VALIDATE_SHAPE_FIT_H
+#ifndef MSPH_SHAPE_FIT_H
+#define MSPH_SHAPE_FIT_H
 
 #include <stddef.h>
 
@@ -23,4 +23,4 @@ int sf_circle_fit(const double *x, const double *z, size_t n, double *xc,
 long sf_largest_cluster(const double *x, const double *z, long n, double link,
                         int *member);
 
-#endif
+#endif /* MSPH_SHAPE_FIT_H */

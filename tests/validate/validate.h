@@ -42,4 +42,4 @@ int cmd_profiles(int n, char **arg, msph_error *e);
 int cmd_drop_on_surface(int n, char **arg, msph_error *e);
 int cmd_parallel_plates(int n, char **arg, msph_error *e);
 
-#endif
+#endif /* MSPH_VALIDATE_H */

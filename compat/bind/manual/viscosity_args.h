@@ -60,4 +60,4 @@ static inline void viscosity_call_fortran(fortran_viscosity_fn f,
       &cbar, termi, termj);
 }
 
-#endif
+#endif /* MSPH_VISCOSITY_ARGS_H */
