@@ -79,8 +79,6 @@ setline 18 '0.0000001,0.03' > "$TMP/deck.txt";         check spacing_tiny 18 "pa
 setline 18 '10,10' > "$TMP/deck.txt";                  check spacing_huge 18 "particle spacing"
 setline 19 30 | awk 'NR==17 { sub(/^[^ \t]*/, "4.0,2.0") } { print }' \
     > "$TMP/deck.txt";                                 check floor_to_top 19 "floor inclination"
-setline 13 1 | awk 'NR==14 { $0 = "0.0     wall viscosity" } NR==20 { sub(/^[^ \t]*/, "1,0,0") } { print }' \
-    > "$TMP/deck.txt";                                 check monaghan_periodic_x 20 "periodicity flags"
 setline 29 '2.0,0.03' > "$TMP/deck.txt";               check fill_z_reversed 29 "fill region 1 ZMin"
 setline 28 '-1e9,1' > "$TMP/deck.txt";                 check fill_far 28 "fill region 1 XMin"
 setline 31 '0,0.02' > "$TMP/deck.txt";                 check tmax_0 31 "tmax, out"

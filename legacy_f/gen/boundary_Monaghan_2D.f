@@ -7,7 +7,9 @@ c       right wall (N dx, k dz), k = k0r..L: previous = below,
 c                  next = above
 c       floor      (i dx, i dx tan(beta)), i = 0..N: previous = left,
 c                  next = right
-c     an end point links to itself.  z-periodic: no floor.
+c     an end point links to itself.  x-periodic: no walls, the floor
+c     whole, both ends self-linked (particle-generation.md 3.2; G15,
+c     G16, W14).  z-periodic: no floor.
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
       integer i, k, N, L, ia, ie, j

@@ -83,10 +83,6 @@ c --- B4 periodicity
      &        trim(fmt_int(i_periodicOBs(j)))//
      &        ' is not 0 or 1 (legacy stop)')
       end do
-      if (IBC .eq. 1 .and. i_periodicOBs(1) .eq. 1)
-     &     call gen_fail(dk_ln(1), trim(it), 'x-periodicity with '//
-     &     'Monaghan boundaries (BC 1) is not supported: the legacy '//
-     &     'layout for it is not specified (spec README); use BC 2')
       if (i_msph .eq. 1) call msph_geom_box
 
 c --- container boundaries, then the Micro-SPH ceiling and cylinders

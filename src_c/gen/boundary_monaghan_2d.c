@@ -5,7 +5,8 @@
  *   right wall (N dx, k dz), k = k0r..L: previous = below, next = above
  *   floor      (i dx, i dx tan(beta)), i = 0..N: previous = left,
  *              next = right
- * an end point links to itself; z-periodic: no floor. */
+ * an end point links to itself; x-periodic: no walls, the floor whole,
+ * both ends self-linked (G15, G16, W14); z-periodic: no floor. */
 #include "gen_msg.h"
 #include "gen_particles.h"
 

@@ -98,11 +98,6 @@ int box_2d(struct gen_state *g)
             return gen_fail(g, MSPH_EINPUT, rd->ln[j], it,
                             "flag %s = %s is not 0 or 1 (legacy stop)",
                             fmt_int(j + 1).s, fmt_int(g->i_periodicOBs[j]).s);
-    if (g->IBC == 1 && g->i_periodicOBs[0] == 1)
-        return gen_fail(g, MSPH_ESCOPE, rd->ln[0], it,
-                        "x-periodicity with Monaghan boundaries (BC 1) is "
-                        "not supported: the legacy layout for it is not "
-                        "specified (spec README); use BC 2");
     if (g->i_msph == 1)
         GEN_TRY(msph_geom_box(g));
 
