@@ -54,7 +54,19 @@ if [ -f "$r/INDAT.stage1" ]; then
   if [ -f "$r/INDAT.stage2" ]; then cp "$r/INDAT.stage2" "$w/INDAT"; else cp "$r/INDAT" "$w/INDAT"; fi
   chmod u+w "$w/INDAT"
 fi
-(cd "$w" && $SOLVE > solve.log 2>&1) || { fail "$label: solver failed: $(tail -1 "$w/solve.log")"; exit 0; }
+if ! (cd "$w" && $SOLVE > solve.log 2>&1); then
+  # a folder whose generator part is supported but whose solver part is
+  # not yet (pending_refs.tsv): the solver must stop cleanly, naming the
+  # file and the reason, before writing any solver file
+  pend=$(awk -F'\t' -v f="$(basename "$r")" '$1 == f {print "issue " $2 ": " $3}' "$REPO/tests/tools/pending_refs.tsv")
+  msg=$(grep -m1 -E ': .*line [0-9]+|not supported' "$w/solve.log" || tail -1 "$w/solve.log")
+  wrote=$(cd "$w" && ls PART_* EPART DT ENERGY 2>/dev/null)
+  if [ -z "$pend" ]; then fail "$label: solver failed: $(tail -1 "$w/solve.log")"
+  elif [ -n "$wrote" ]; then fail "$label: the solver refused but wrote: $(echo $wrote)"
+  elif ! grep -qE 'not supported|line [0-9]+' <<< "$msg"; then fail "$label: the solver stopped without a reason: $msg"
+  else pass "$label: generator files identical; solver not supported yet ($pend), refused cleanly: $msg"; fi
+  exit 0
+fi
 files=$(cd "$r" && ls $SOLVER_FILES_GLOB 2>/dev/null)
 bad=$(cmp_files "$r" "$w" $files)
 n=$(echo $files | wc -w)
