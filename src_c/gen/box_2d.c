@@ -2,14 +2,16 @@
  * deck-format.md 3.1 for the questions B1-B10, 4.7 for the initial fluid,
  * particle-generation.md 1 for beta and tan(beta), 3 for k0r): box size,
  * spacing, floor inclination, periodicity, the container boundaries (with
- * the Micro-SPH ceiling and cylinders, docs/microsph.md), the object
- * questions (only "no" is supported) and the initial fluid. */
+ * the Micro-SPH ceiling and cylinders, docs/microsph.md), the interior
+ * walls, obstacles, wavemakers and gates (moving-boundaries.md 8; floating
+ * bodies are refused) and the initial fluid. */
 #include <math.h>
 
 #include "fortran_intrinsics.h"
 #include "gen_deck.h"
 #include "gen_msg.h"
 #include "gen_msph.h"
+#include "gen_objects.h"
 #include "gen_particles.h"
 
 int box_2d(struct gen_state *g)
@@ -17,7 +19,7 @@ int box_2d(struct gen_state *g)
     ld_reader *rd = &g->rd;
     msph_error *e = g->err;
     const char *it;
-    int j, L;
+    int j = 0, n, L;
     float s;
 
     /* B1 box size, B2 spacing */
@@ -111,20 +113,48 @@ int box_2d(struct gen_state *g)
     GEN_TRY(boundary_ceiling_2d(g));
     GEN_TRY(boundary_cylinder_2d(g));
 
-    /* B5 .. B9 objects: only 0 is supported */
+    /* B5 .. B9 objects (floating bodies: issue 13) */
     GEN_TRY(ask_object(g, "add interior wall",
-                       " Add an interior wall (1 = yes) ?", &g->iopt_wall));
+                       " Add an interior wall (1 = yes) ?", &g->iopt_wall, 1));
+    for (n = 1; n == 1 || j == 1; n++) {
+        if (n == 1 && g->iopt_wall != 1)
+            break;
+        GEN_TRY(wall_2d(g, n));
+        GEN_TRY(ask_object(g, "add another wall",
+                           " Add another wall (1 = yes) ?", &j, 1));
+    }
     g->nbf = g->np;
     GEN_TRY(ask_object(g, "add obstacle", " Add an obstacle (1 = yes) ?",
-                       &g->iopt_obst));
+                       &g->iopt_obst, 1));
+    for (n = 1; n == 1 || j == 1; n++) {
+        if (n == 1 && g->iopt_obst != 1)
+            break;
+        GEN_TRY(obstacle_2d(g, n));
+        GEN_TRY(ask_object(g, "add another obstacle",
+                           " Add another obstacle (1 = yes) ?", &j, 1));
+    }
     g->nbf = g->np;
     GEN_TRY(ask_object(g, "add wavemaker", " Add a wavemaker (1 = yes) ?",
-                       &g->iopt_wavemaker));
-    GEN_TRY(
-        ask_object(g, "add gate", " Add a gate (1 = yes) ?", &g->iopt_gate));
+                       &g->iopt_wavemaker, 1));
+    for (n = 1; n == 1 || j == 1; n++) {
+        if (n == 1 && g->iopt_wavemaker != 1)
+            break;
+        GEN_TRY(wavemaker_2d(g, n));
+        GEN_TRY(ask_object(g, "add another wavemaker",
+                           " Add another wavemaker (1 = yes) ?", &j, 1));
+    }
+    GEN_TRY(ask_object(g, "add gate", " Add a gate (1 = yes) ?",
+                       &g->iopt_gate, 1));
+    for (n = 1; n == 1 || j == 1; n++) {
+        if (n == 1 && g->iopt_gate != 1)
+            break;
+        GEN_TRY(gate_2d(g, n));
+        GEN_TRY(ask_object(g, "add another gate",
+                           " Add another gate (1 = yes) ?", &j, 1));
+    }
     g->nbfm = g->np;
     GEN_TRY(ask_object(g, "add floating body",
-                       " Add a floating body (1 = yes) ?", &g->iopt_FB));
+                       " Add a floating body (1 = yes) ?", &g->iopt_FB, 0));
     g->nb = g->np;
     g->iopt_RaichlenWedge = 0;
     gen_log_list(g, "cicici", " nbf = ", g->nbf, " nbfm = ", g->nbfm,

@@ -10,6 +10,8 @@
  *   - the top Z2 = nint(ZMax/dz)*dz is capped at h_SWL;
  *   - SC candidates pass the four tests a-d; BCC companions only the x/z
  *     limits (Dalrymple) or also a-d (Monaghan);
+ *   - a candidate left out by a paddle or trapezoid (fill_exclude_2d)
+ *     takes its BCC companion with it;
  *   - hydrostatic density from the region's own Z2;
  *   - the Micro-SPH fluid_offset and cylinders apply (add_fluid).
  * The recalculated limits of the last region are kept (fX1 .. fZ2) for
@@ -20,6 +22,7 @@
 #include "fortran_intrinsics.h"
 #include "gen_deck.h"
 #include "gen_msg.h"
+#include "gen_objects.h"
 #include "gen_particles.h"
 
 int fill_part_2d(struct gen_state *g)
@@ -109,6 +112,11 @@ int fill_part_2d(struct gen_state *g)
         for (k = klo; k <= khi; k++) {
             x = X1 + (i - i1) * dx;
             z = Zinf + (k - klo) * dz;
+            if (fill_exclude_2d(g, x, z)) {
+                if (k == khi)
+                    break;
+                continue;
+            }
             bx = (float)((x - i1 * dx) * tan_beta);
             ok = z > 1.001f * bx + 0.25f * dz && z < 1.001f * Z2 &&
                  x > 0.999f * XX1 && x < 0.999f * X2s + 0.5f * dx;

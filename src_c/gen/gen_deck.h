@@ -12,9 +12,10 @@ int getdata_gen(struct gen_state *g);
 /* box_2d.c: the BOX block B1 .. B10 */
 int box_2d(struct gen_state *g);
 
-/* ask_object.c: an "add an object?" question (only "no" is supported) */
+/* ask_object.c: an "add an object?" question; answer 1 refused unless
+ * allowed */
 int ask_object(struct gen_state *g, const char *item, const char *prompt,
-               int *iopt);
+               int *iopt, int allowed);
 
 /* check_flag.c: a yes/no answer other than 0 or 1 means "no" (a note) */
 void check_flag(struct gen_state *g, int iflag, int iline, const char *item);

@@ -103,6 +103,19 @@ void gen_init(struct gen_state *g, const char *deck, const char *text,
 
 void gen_free(struct gen_state *g)
 {
+    for (int k = 0; k < g->nwm; k++) {
+        free(g->wms[k].A);
+        free(g->wms[k].T);
+        free(g->wms[k].ph);
+        free(g->wms[k].tw);
+    }
+    free(g->wms);
+    free(g->gates);
+    free(g->obsts);
+    g->wms = NULL;
+    g->gates = NULL;
+    g->obsts = NULL;
+    g->nwm = g->ngate = g->nobst = 0;
     free(g->xp);
     free(g->zp);
     free(g->up);

@@ -34,6 +34,24 @@
 #define MS_NREGMAX 32
 #define MS_NCYLMAX 8
 
+/* the objects of spec moving-boundaries.md 8 (issue 12), kept for the
+ * files gate, obstacle, wavemaker and fort.66 and the fill exclusions */
+struct gen_gate {   /* one gate: particles i1..i2, velocity, start time */
+    int i1, i2;
+    float vx, vz, tgate;
+};
+struct gen_obst {   /* one rectangular obstacle (obstacle file record) */
+    double x1, x2, z2;
+    float zinf, s;
+};
+struct gen_wm {     /* one wavemaker (wavemaker / fort.66 block) */
+    int type, i1, i2, nfreq;
+    float xc, xstart, swl, flap, stroke, twm;
+    char name[41];
+    float *A, *T, *ph, *tw; /* [0..nfreq-1] */
+};
+#define GEN_NTRAP 2 /* trapezoids (the legacy corner table) */
+
 struct gen_state {
     /* /part_d/, /part_r/: particles in IPART order (boundary 1..nb, then
      * fluid), index 1..np */
@@ -98,6 +116,19 @@ struct gen_state {
     float ms_rho[MS_NPHMAX], ms_rval[MS_NREGMAX][4], g_hyd;
     float ms_uceil;
     double ms_cyl[MS_NCYLMAX][3], ms_off[2];
+
+    /* objects (moving-boundaries.md 8): BEACH flat length vlx1 (0 in a
+     * BOX), gates, rectangular obstacles, wavemakers, trapezoid corners
+     * trap[t] = x1 z1 x2 z2 x3 z3 x4 z4 (single) and slopes; last_trap = 1
+     * when the last obstacle entered was a trapezoid; wm_x = the paddle x
+     * last computed (the stale value of 8.3) */
+    float vlx1;
+    int ngate, nobst, nwm, ntrap, last_trap;
+    struct gen_gate *gates;
+    struct gen_obst *obsts;
+    struct gen_wm *wms;
+    float trap[GEN_NTRAP][8], trap_s1[GEN_NTRAP], trap_s3[GEN_NTRAP];
+    double wm_x;
 
     /* /deck_c/ (gen_item) and the deck reader */
     char gen_item[64];

@@ -1,0 +1,230 @@
+/* wavemaker_2d.c -- wavemaker n (spec deck-format.md 4.3;
+ * moving-boundaries.md 8.3; particle-generation.md 4).  Answers: paddle
+ * type (1 piston, 2 piston-flap, 3 prescribed motion), X_c; type 2:
+ * paddle SWL and flap length; type 3: the motion file name (its first
+ * record's x is the paddle x) and paddle SWL; then [Z1, Z2] (double),
+ * twavemaker, Nfreq and per frequency the amplitude (type 1) or stroke,
+ * period, phase and start time.  stroke = 2 A(Nfreq) (piston) or the last
+ * typed stroke.
+ *   Dalrymple: for k = nint(Z1/dz) .. nint(Z2/dz): the point
+ *   (X(k dz), k dz) if k dz > Z1, then the companion (X + dx/2,
+ *   (k + 1/2) dz) if (k + 1/2) dz <= Z2, X being the value last computed
+ *   for a point -- for a first row on Z1 the stale value of the legacy
+ *   -O2 generator: 0 for the first wavemaker of the run, the previous
+ *   wavemaker's last X for a later one (8.3, 9 item 4; W2, G14);
+ *   Monaghan: one point per row, no test, linked downward (W3). */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fortran_intrinsics.h"
+#include "gen_msg.h"
+#include "gen_objects.h"
+#include "gen_particles.h"
+
+/* the first record's x of the motion file: the name as given, else
+ * relative to the deck's folder */
+static int paddle_start(struct gen_state *g, const char *name, int line,
+                        const char *it, float *x)
+{
+    char path[4200];
+    char *text;
+    long size;
+    msph_error e2;
+    ld_reader r;
+    const char *sl = strrchr(g->deck, '/');
+    FILE *f = fopen(name, "r");
+
+    snprintf(path, sizeof path, "%s", name);
+    if (f == NULL && name[0] != '/' && sl != NULL) {
+        snprintf(path, sizeof path, "%.*s/%s", (int)(sl - g->deck), g->deck,
+                 name);
+        f = fopen(path, "r");
+    }
+    if (f == NULL)
+        return gen_fail(g, MSPH_EINPUT, line, it,
+                        "cannot open the motion file %s (%s)", name,
+                        strerror(errno));
+    fclose(f);
+    memset(&e2, 0, sizeof e2);
+    if (ld_load_file(path, &text, &size, &e2) != MSPH_OK)
+        return gen_fail(g, MSPH_EINPUT, line, it,
+                        "cannot read the motion file %s", path);
+    ld_init(&r, text, size, path);
+    if (ld_read(&r, "RR", "first record (time, x)", &e2) != MSPH_OK) {
+        free(text);
+        return gen_fail(g, MSPH_EINPUT, line, it,
+                        "motion file %s: no first record 'time x u'", path);
+    }
+    *x = r.vr[1];
+    free(text);
+    return MSPH_OK;
+}
+
+/* one real answer */
+static int ask_r(struct gen_state *g, const char *prompt, const char *it,
+                 float *v)
+{
+    gen_log_a(g, prompt);
+    GEN_TRY(ld_read(&g->rd, "R", it, g->err));
+    *v = g->rd.vr[0];
+    gen_log_list(g, "r", (double)*v);
+    return MSPH_OK;
+}
+
+int wavemaker_2d(struct gen_state *g, int n)
+{
+    ld_reader *rd = &g->rd;
+    char it[128], pre[48];
+    double Z1, Z2, dx = g->dx, dz = g->dz, X = 0.0;
+    int k, ia, ie, j, line, type, nf;
+    struct gen_wm *w, wm;
+
+    memset(&wm, 0, sizeof wm);
+    snprintf(pre, sizeof pre, "wavemaker %s", fmt_int(n).s);
+    snprintf(it, sizeof it, "%s paddle type", pre);
+    gen_log_a(g, " Paddle type: 1 = piston, 2 = piston-flap, 3 = piston "
+                 "with prescribed motion");
+    GEN_TRY(ld_read(rd, "I", it, g->err));
+    type = rd->vi[0];
+    line = rd->ln[0];
+    gen_log_list(g, "i", type);
+    if (type < 1 || type > 3)
+        return gen_fail(g, MSPH_EINPUT, line, it,
+                        "answer %s is not one of 1, 2, 3 (legacy stop)",
+                        fmt_int(type).s);
+    wm.type = type;
+    snprintf(wm.name, sizeof wm.name, "noPaddleFileName");
+    snprintf(it, sizeof it, "%s X_PaddleCentre", pre);
+    GEN_TRY(ask_r(g, " X_PaddleCentre ?", it, &wm.xc));
+    if (type == 2) {
+        snprintf(it, sizeof it, "%s paddle_SWL", pre);
+        GEN_TRY(ask_r(g, " Paddle still-water level ?", it, &wm.swl));
+        snprintf(it, sizeof it, "%s flap_length", pre);
+        GEN_TRY(ask_r(g, " Flap length (hinge below the bed) ?", it,
+                      &wm.flap));
+        if (wm.flap + wm.swl == 0.f)
+            return gen_fail(g, MSPH_EINPUT, rd->ln[0], it,
+                            "flap_length + paddle_SWL is 0 (the paddle "
+                            "angle divides by it)");
+    } else if (type == 3) {
+        const char *s;
+        int a, b;
+        snprintf(it, sizeof it, "%s motion file name", pre);
+        gen_log_a(g, " Name of the prescribed-motion file ?");
+        if (ld_next_record(rd) != 0)
+            return gen_fail(g, MSPH_EINPUT, rd->lineno, it,
+                            "end of the deck before this answer");
+        s = rd->line;
+        for (a = 0; a < rd->len && strchr(" \t\r,", s[a]) != NULL; a++)
+            ;
+        for (b = a; b < rd->len && strchr(" \t\r,", s[b]) == NULL; b++)
+            ;
+        if (b == a)
+            return gen_fail(g, MSPH_EINPUT, rd->lineno, it,
+                            "no file name on the line");
+        if (b - a > 40)
+            return gen_fail(g, MSPH_EINPUT, rd->lineno, it,
+                            "the file name is longer than 40 characters");
+        snprintf(wm.name, sizeof wm.name, "%.*s", b - a, s + a);
+        gen_log_a(g, wm.name);
+        GEN_TRY(paddle_start(g, wm.name, rd->lineno, it, &wm.xstart));
+        snprintf(it, sizeof it, "%s paddle_SWL", pre);
+        GEN_TRY(ask_r(g, " Paddle still-water level ?", it, &wm.swl));
+    }
+    snprintf(it, sizeof it, "%s ZZmin, ZZmax", pre);
+    gen_log_a(g, " ZZmin, ZZmax of the wavemaker ?");
+    GEN_TRY(ld_read(rd, "DD", it, g->err));
+    Z1 = rd->vd[0];
+    Z2 = rd->vd[1];
+    gen_log_list(g, "dd", Z1, Z2);
+    if (fabs(Z1 / dz) > 1.e6 || fabs(Z2 / dz) > 1.e6)
+        return gen_fail(g, MSPH_EINPUT, rd->ln[0], it,
+                        "the wavemaker is more than 1e6 spacings long");
+    if (Z2 < Z1)
+        return gen_fail(g, MSPH_EINPUT, rd->ln[1], it,
+                        "ZZmax is smaller than ZZmin");
+    snprintf(it, sizeof it, "%s twavemaker", pre);
+    GEN_TRY(ask_r(g, " Start time of the wavemaker ?", it, &wm.twm));
+    snprintf(it, sizeof it, "%s number of frequencies", pre);
+    gen_log_a(g, " Number of frequencies ?");
+    GEN_TRY(ld_read(rd, "I", it, g->err));
+    nf = rd->vi[0];
+    gen_log_list(g, "i", nf);
+    if (nf < 1 || nf > 1000)
+        return gen_fail(g, MSPH_EINPUT, rd->ln[0], it,
+                        "answer %s is not between 1 and 1000",
+                        fmt_int(nf).s);
+    wm.nfreq = nf;
+    wm.A = calloc((size_t)nf, sizeof *wm.A);
+    wm.T = calloc((size_t)nf, sizeof *wm.T);
+    wm.ph = calloc((size_t)nf, sizeof *wm.ph);
+    wm.tw = calloc((size_t)nf, sizeof *wm.tw);
+    w = realloc(g->wms, (size_t)(g->nwm + 1) * sizeof *w);
+    if (w == NULL || wm.A == NULL || wm.T == NULL || wm.ph == NULL ||
+        wm.tw == NULL) {
+        if (w != NULL)
+            g->wms = w;
+        free(wm.A);
+        free(wm.T);
+        free(wm.ph);
+        free(wm.tw);
+        return gen_fail(g, MSPH_ENOMEM, line, it, "out of memory");
+    }
+    g->wms = w;
+    w = &g->wms[g->nwm++];
+    *w = wm; /* owned by the state from here on */
+    for (j = 0; j < nf; j++) {
+        float v;
+        if (type == 1) {
+            snprintf(it, sizeof it, "%s amplitude %s", pre, fmt_int(j + 1).s);
+            GEN_TRY(ask_r(g, " Amplitude ?", it, &v));
+            w->A[j] = v;
+            w->stroke = 2.f * v;
+        } else {
+            snprintf(it, sizeof it, "%s stroke %s", pre, fmt_int(j + 1).s);
+            GEN_TRY(ask_r(g, " Stroke = 2*amplitude ?", it, &v));
+            w->stroke = v;
+        }
+        snprintf(it, sizeof it, "%s period %s", pre, fmt_int(j + 1).s);
+        GEN_TRY(ask_r(g, " Period ?", it, &w->T[j]));
+        snprintf(it, sizeof it, "%s phase %s", pre, fmt_int(j + 1).s);
+        GEN_TRY(ask_r(g, " Phase ?", it, &w->ph[j]));
+        snprintf(it, sizeof it, "%s start time %s", pre, fmt_int(j + 1).s);
+        GEN_TRY(ask_r(g, " Start time twinitial ?", it, &w->tw[j]));
+    }
+
+    /* the particles */
+    snprintf(g->gen_item, sizeof g->gen_item, "%s", pre);
+    g->gen_line = line;
+    ia = g->np + 1;
+    X = g->wm_x;
+    for (k = fort_nint_r8(Z1 / dz); k <= fort_nint_r8(Z2 / dz); k++) {
+        if (g->IBC == 1) {
+            X = paddle_x_2d(w, k * dz);
+            GEN_TRY(add_particle(g, X, k * dz));
+        } else {
+            if (k * dz > Z1) {
+                X = paddle_x_2d(w, k * dz);
+                GEN_TRY(add_particle(g, X, k * dz));
+            }
+            if ((k + 0.5f) * dz <= Z2)
+                GEN_TRY(add_particle(g, X + dx / 2.f, (k + 0.5f) * dz));
+        }
+    }
+    g->wm_x = X;
+    ie = g->np;
+    if (g->IBC == 1) {
+        for (j = ia; j <= ie; j++) {
+            g->iprev[j] = j < ie ? j + 1 : j;
+            g->inext[j] = j > ia ? j - 1 : j;
+        }
+    }
+    w->i1 = ia;
+    w->i2 = ie;
+    gen_log_list(g, "cicici", " wavemaker ", n, ": particles ", ia, " to ",
+                 ie);
+    return MSPH_OK;
+}
