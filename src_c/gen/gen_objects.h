@@ -39,4 +39,8 @@ int beach_2d(struct gen_state *g);
 /* boundary_beach_2d.c: the BEACH container (8.6) */
 int boundary_beach_2d(struct gen_state *g);
 
+/* default_links_2d.c: the legacy default links at the ends of the fixed
+ * and of the moving boundary particles (walls, gates) */
+void default_links_2d(struct gen_state *g);
+
 #endif /* MSPH_GEN_OBJECTS_H */

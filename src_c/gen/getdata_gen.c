@@ -7,6 +7,7 @@
 #include "gen_deck.h"
 #include "gen_msg.h"
 #include "gen_msph.h"
+#include "gen_objects.h"
 
 int getdata_gen(struct gen_state *g)
 {
@@ -251,12 +252,17 @@ int getdata_gen(struct gen_state *g)
     GEN_TRY(ld_read(rd, "I", it, e));
     g->i_geometry = rd->vi[0];
     gen_log_list(g, "i", g->i_geometry);
-    if (g->i_geometry == 2 || g->i_geometry == 3)
+    if (g->i_geometry == 3)
         return gen_fail(g, MSPH_ESCOPE, rd->ln[0], it,
                         "answer %s is not supported by legacy_f (only 1 = "
                         "BOX)",
                         fmt_int(g->i_geometry).s);
-    if (g->i_geometry != 1)
+    if (g->i_geometry == 2 && g->i_msph == 1)
+        return gen_fail(g, MSPH_ESCOPE, rd->ln[0], it,
+                        "answer 2 (BEACH) cannot be combined with the "
+                        "Micro-SPH block (its regions and geometry are "
+                        "defined for the BOX); use 1");
+    if (g->i_geometry != 1 && g->i_geometry != 2)
         return gen_fail(g, MSPH_EINPUT, rd->ln[0], it,
                         "answer %s is not one of 1, 2, 3 (legacy stop)",
                         fmt_int(g->i_geometry).s);
@@ -278,8 +284,11 @@ int getdata_gen(struct gen_state *g)
     else
         g->vnorm_mass = 0.5f;
 
-    /* BOX block: geometry, container, fluid */
-    GEN_TRY(box_2d(g));
+    /* BOX or BEACH block: geometry, container, objects, fluid */
+    if (g->i_geometry == 2)
+        GEN_TRY(beach_2d(g));
+    else
+        GEN_TRY(box_2d(g));
 
     /* Q16 .. Q21 run control */
     it = "tmax, out";

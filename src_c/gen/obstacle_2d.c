@@ -10,7 +10,10 @@
  *   Z_inf = max(Z1, h_i) rounded to single, rows L1 = nint(Z_inf/dz1) ..
  *   L2 = nint(Z2/dz1);
  *   Dalrymple: point P and its companion C half a spacing below and to
- *   the left; kind 1: every node, C only inside X_top and 1.01 Z2; kind 2:
+ *   the left (x: single products added to the double X1; z: Z_inf plus a
+ *   single product, a single sum -- the double sum the spec suggests
+ *   misses 49 rows of W2);
+ *   kind 1: every node, C only inside X_top and 1.01 Z2; kind 2:
  *   outline nodes only, no test;
  *   Monaghan (kind 2): left, right, bottom and top faces with links.
  * The obstacle file record: X1, X2, the last column's Z_inf, Z2, s. */
@@ -155,10 +158,10 @@ int obstacle_2d(struct gen_state *g, int n)
                     continue;
                 x = X1 + (double)((float)(i - N1) * dx1) +
                     (double)(((float)(k - L1) * cot) * dx1);
-                z = zinf + (double)((float)(k - L1) * dz1);
+                z = (float)(zinf + (float)(k - L1) * dz1);
                 xc = X1 + (double)(((float)(i - N1) - 0.5f) * dx1) +
                      (double)(((float)(k - L1) * cot) * dx1);
-                zc = zinf + (double)(((float)(k - L1) - 0.5f) * dz1);
+                zc = (float)(zinf + ((float)(k - L1) - 0.5f) * dz1);
                 GEN_TRY(add_particle(g, x, z));
                 if (kind == 2 || (xc <= Xtop && zc <= 1.01f * Z2))
                     GEN_TRY(add_particle(g, xc, zc));

@@ -1,0 +1,83 @@
+/* boundary_beach_2d.c -- the BEACH container (spec moving-boundaries.md
+ * 8.6; particle-generation.md 5.2): N = nint(vlx/dx), N1 = nint(vlx1/dx),
+ * L = nint(vlz/dz), the right wall from k0 = nint(round32((N - N1) dx
+ * tan(beta))/dz).
+ *   Dalrymple, two staggered layers each, in this order: left wall (only
+ *   when no wavemaker was announced) as in a BOX; right wall at N dx from
+ *   k0; flat floor, inner i = 1 .. N1-1, outer i = 0 .. N1-1; slope, inner
+ *   i = N1+1 .. N-1 at ((i - N1) dx) tan(beta), outer i = N1 .. N-1 half a
+ *   spacing right of and below the inner height of column i.
+ *   Monaghan, one layer: left wall (links as in a BOX); right wall k0 .. L;
+ *   flat floor i = 0 .. M1, M1 = int(vlx1/dx), z = 0; slope i = M1+1 .. N
+ *   at ((i - M1 - 1) dx) tan(beta); each an open polyline. */
+#include "fortran_intrinsics.h"
+#include "gen_msg.h"
+#include "gen_objects.h"
+#include "gen_particles.h"
+
+/* links of the particles ia..np: an open polyline, forward or backward */
+static void chain(struct gen_state *g, int ia, int fwd)
+{
+    int ie = g->np;
+    for (int j = ia; j <= ie; j++) {
+        int lo = j > ia ? j - 1 : j, hi = j < ie ? j + 1 : j;
+        g->iprev[j] = fwd ? lo : hi;
+        g->inext[j] = fwd ? hi : lo;
+    }
+}
+
+int boundary_beach_2d(struct gen_state *g)
+{
+    int i, k, N, N1, M1, L, ia;
+    double dx = g->dx, dz = g->dz;
+    float t = g->tan_beta;
+
+    N = g->ncx;
+    L = g->ncz;
+    N1 = fort_nint_r8(g->vlx1 / dx);
+    if (g->iopt_wavemaker != 1) {
+        gen_log_list(g, "ci", " left wall starts at ", g->np + 1);
+        ia = g->np + 1;
+        for (k = 0; k <= L; k++)
+            GEN_TRY(add_particle(g, 0.0, k * dz));
+        if (g->IBC == 1)
+            chain(g, ia, 0);
+        else
+            for (k = 0; k <= L; k++)
+                GEN_TRY(add_particle(g, -dx / 2.f, (k - 0.5f) * dz));
+    }
+    gen_log_list(g, "ci", " right wall starts at ", g->np + 1);
+    ia = g->np + 1;
+    for (k = g->k0r; k <= L; k++)
+        GEN_TRY(add_particle(g, N * dx, k * dz));
+    if (g->IBC == 1)
+        chain(g, ia, 1);
+    else
+        for (k = g->k0r; k <= L; k++)
+            GEN_TRY(add_particle(g, (N + 0.5f) * dx, (k - 0.5f) * dz));
+    gen_log_list(g, "ci", " bottom starts at ", g->np + 1);
+    if (g->IBC == 1) {
+        M1 = fort_int_r8(g->vlx1 / dx);
+        ia = g->np + 1;
+        for (i = 0; i <= M1; i++)
+            GEN_TRY(add_particle(g, i * dx, 0.0));
+        chain(g, ia, 1);
+        gen_log_list(g, "ci", " slope starts at ", g->np + 1);
+        ia = g->np + 1;
+        for (i = M1 + 1; i <= N; i++)
+            GEN_TRY(add_particle(g, i * dx, ((i - M1 - 1) * dx) * t));
+        chain(g, ia, 1);
+    } else {
+        for (i = 1; i <= N1 - 1; i++)
+            GEN_TRY(add_particle(g, i * dx, 0.0));
+        for (i = 0; i <= N1 - 1; i++)
+            GEN_TRY(add_particle(g, (i + 0.5f) * dx, -dz / 2.f));
+        gen_log_list(g, "ci", " slope starts at ", g->np + 1);
+        for (i = N1 + 1; i <= N - 1; i++)
+            GEN_TRY(add_particle(g, i * dx, ((i - N1) * dx) * t));
+        for (i = N1; i <= N - 1; i++)
+            GEN_TRY(add_particle(g, (i + 0.5f) * dx,
+                                 ((i - N1) * dx) * t - dz / 2.f));
+    }
+    return MSPH_OK;
+}
