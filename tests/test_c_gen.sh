@@ -4,7 +4,9 @@
 # temporary folders, every file the Fortran wrote must exist in the C
 # folder with identical bytes, and the C folder must hold no other file
 # (apart from the logs).  A deck that the Fortran refuses must be refused
-# by the C too, naming the same line and item, with nothing written.
+# by the C too, naming the same line and item, with nothing written --
+# unless the Fortran refuses an option as "not supported by legacy_f" that
+# the C generator already has (SKIP, "C generator ahead of legacy_f").
 # Decks: the reference decks of $REF (deck.txt of each folder and of
 # generator/*), inputs/*.txt, inputs/short/*.txt, and variants written
 # here (spacing, slopes, lattices, fill regions, periodicity, Monaghan,
@@ -34,6 +36,14 @@ compare() {
     local mf mc
     mf=$(head -n 1 "$f/gen.err"); mf=${mf#"SPHYSICSgen_2D: <stdin> "}
     mc=$(head -n 1 "$c/gen.err"); mc=${mc#"msph: $deck "}
+    # an option legacy_f refuses as not supported that the C generator
+    # already implements (issue 12: walls, gates, wavemakers, obstacles,
+    # BEACH): the C accepts the deck, or refuses it later (another option)
+    if [[ $mf == *"not supported by legacy_f"* ]] && { [ $rc -eq 0 ] || [ "$mf" != "$mc" ]; }; then
+      skip "c_gen $name: C generator ahead of legacy_f (Fortran: $mf; C: ${mc:-accepted})"
+      rm -rf "$f" "$c"
+      return
+    fi
     [ $rc -ne 0 ] || why="$why C accepted a deck the Fortran refuses ($mf);"
     [ -n "$mf" ] && [ "$mf" = "$mc" ] || why="$why message differs: [$(cat "$f/gen.err")] vs [$(cat "$c/gen.err")];"
     nf=$(ls "$c" | grep -v '^gen\.\(log\|err\)$' | wc -l)

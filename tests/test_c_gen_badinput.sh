@@ -6,7 +6,9 @@
 # naming the line and item that the Fortran generator names, with the same
 # wording (the Fortran's "SPHYSICSgen_2D: <stdin> line N: ..." is run on
 # the same deck and compared), no crash, nothing written into the folder
-# and a pre-existing INDAT unchanged.  The legacy_f limits np < 100000 and
+# and a pre-existing INDAT unchanged (where the Fortran refuses an option as
+# "not supported by legacy_f" that the C generator implements, a SKIP when
+# the C result is clean).  The legacy_f limits np < 100000 and
 # nb < 12000 do not apply to msph gen: those two decks must generate.
 # Then: a deck path that does not exist or is a folder, and output files
 # that cannot be written (exit status 2).
@@ -38,6 +40,23 @@ check() {
   local msg fmsg
   msg=$(cat "$TMP/err.txt")
   fmsg=$(cat "$TMP/ferr.txt")
+  # an option that legacy_f refuses as not supported but the C generator
+  # implements (issue 12: walls, obstacles, BEACH): the shifted deck must
+  # still give a clean result -- no crash, and when refused one message
+  # naming a deck line and nothing written (SKIP "C generator ahead")
+  if [[ $fmsg == *"not supported by legacy_f"* ]] && [ "${msg#"msph: $deck "}" != "${fmsg#"SPHYSICSgen_2D: <stdin> "}" ]; then
+    [ "$rc" -lt 128 ] || why="$why crashed (status $rc);"
+    if [ "$rc" -ne 0 ]; then
+      case "$msg" in "msph: $deck line "[0-9]*) ;; *) why="$why message does not name a line;" ;; esac
+      [ "$(ls "$run")" = "INDAT" ] || why="$why files written: $(ls "$run" | tr '\n' ' ');"
+    fi
+    if [ -z "$why" ]; then
+      skip "c_gen_badinput $name: C generator ahead of legacy_f (Fortran: ${fmsg#"SPHYSICSgen_2D: <stdin> "}; C: ${msg:-accepted})"
+    else
+      fail "c_gen_badinput $name:$why (rc=$rc) $msg"
+    fi
+    return
+  fi
   [ "$rc" -ne 0 ] || why="$why exit status 0;"
   [ "$rc" -lt 128 ] || why="$why crashed (status $rc);"
   case "$msg" in

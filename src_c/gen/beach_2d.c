@@ -33,7 +33,7 @@ int beach_2d(struct gen_state *g)
     ld_reader *rd = &g->rd;
     msph_error *e = g->err;
     const char *it;
-    int j = 0, n, L, N1;
+    int j = 0, n, N1;
     float s;
 
     /* C1 domain, C2 spacing, C3 flat length, C4 slope */
@@ -98,12 +98,8 @@ int beach_2d(struct gen_state *g)
     g->tan_beta = tanf(g->beta);
     s = (float)((g->ncx - N1) * g->dx * g->tan_beta);
     g->k0r = fort_nint_r8(s / g->dz);
-    L = g->ncz;
-    if (g->k0r >= L)
-        return gen_fail(g, MSPH_EINPUT, rd->ln[0], it,
-                        "the slope reaches the top of the domain at the "
-                        "right wall (right wall would have fewer than 2 "
-                        "points)");
+    /* (a slope reaching above LZ at the right wall leaves the right wall
+     * without particles, as in the legacy: G24) */
 
     /* C5 periodicity */
     it = "periodicity flags x, y, z";
