@@ -31,8 +31,9 @@ int trapezoid_2d(struct gen_state *g, int n, int iline)
     double x, z, dx = g->dx, dz = g->dz;
     int j, i, face, ia, ib, t;
 
+    snprintf(it, sizeof it, "obstacle %s shape", fmt_int(n).s);
     if (g->ntrap >= GEN_NTRAP)
-        return gen_fail(g, MSPH_ESCOPE, iline, "obstacle shape",
+        return gen_fail(g, MSPH_ESCOPE, iline, it,
                         "a third trapezoid is not supported: the legacy "
                         "generator keeps the corners of two only and "
                         "overflows its table (spec moving-boundaries.md 9 "
@@ -53,8 +54,9 @@ int trapezoid_2d(struct gen_state *g, int n, int iline)
             return gen_fail(g, MSPH_EINPUT, rd->ln[0], it,
                             "x must not decrease from corner to corner");
     }
+    snprintf(it, sizeof it, "obstacle %s shape", fmt_int(n).s);
     if (c[2] == c[0] || c[6] == c[4])
-        return gen_fail(g, MSPH_EINPUT, iline, "obstacle shape",
+        return gen_fail(g, MSPH_EINPUT, iline, it,
                         "a sloping face of the trapezoid is vertical (its "
                         "slope divides by zero)");
     s1 = (c[3] - c[1]) / (c[2] - c[0]);
