@@ -31,7 +31,8 @@ for r in $FOLDERS; do
     *) fail "c_gen_objects ${out#FAIL }" ;;
   esac
 done
-# fort.66 (the wavemakers after the first; not in GEN_FILES)
+# fort.66 (the wavemakers after the first; also in GEN_FILES, checked
+# here on its own so that a missing one is named)
 for r in $FOLDERS; do
   [ -f "$r/fort.66" ] || continue
   w=$TMP/f66_$(basename "$r"); mkdir -p "$w"

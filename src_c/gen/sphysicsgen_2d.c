@@ -56,7 +56,7 @@ int msph_gen_run(const char *deck_path, const char *outdir, FILE *log,
     gen_init(g, deck_path, text, size, log, e);
     g->outdir = outdir;
     gen_log_a(g, " msph gen (C port of the Micro-SPH legacy_f generator, "
-                 "BOX geometry)");
+                 "BOX and BEACH geometries)");
     rc = gen_all(g);
     if (rc == MSPH_OK) {
         double t = (double)(clock() - t0) / CLOCKS_PER_SEC;
