@@ -93,6 +93,27 @@ edit "$G13" "$TMP/solid_monaghan.txt" 'NR==25 {sub(/^[^ \t]*/, "1")} {print}'
 refuse solid_obstacle_monaghan 25 "obstacle 1 kind" "$TMP/solid_monaghan.txt"
 edit "$G13" "$TMP/paddle4.txt" 'NR==37 {sub(/^[^ \t]*/, "4")} {print}'
 refuse paddle_type_4 37 "wavemaker 1 paddle type" "$TMP/paddle4.txt"
+# bad values of the new answers
+G12=$G/G12_box_two_walls_two_gates_obstacle/deck.txt
+G14=$G/G14_box_flap_dalrymple_two_wavemakers/deck.txt
+edit "$G12" "$TMP/ndens0.txt" 'NR==31 {sub(/^[^ \t]*/, "0")} {print}'
+refuse obstacle_ndens_0 31 "obstacle 1 ndens" "$TMP/ndens0.txt"
+edit "$G12" "$TMP/obst_x.txt" 'NR==32 {sub(/^[^ \t]*/, "0.65,0.55")} {print}'
+refuse obstacle_xmax_below_xmin 32 "obstacle 1 XMin, XMax" "$TMP/obst_x.txt"
+edit "$G12" "$TMP/obst_angle.txt" 'NR==34 {sub(/^[^ \t]*/, "0")} {print}'
+refuse obstacle_angle_0 34 "obstacle 1 face inclination" "$TMP/obst_angle.txt"
+edit "$G12" "$TMP/gate_z.txt" 'NR==39 {sub(/^[^ \t]*/, "0.35,0.0")} {print}'
+refuse gate_zmax_below_zmin 39 "gate 1 ZZmin, ZZmax" "$TMP/gate_z.txt"
+edit "$G14" "$TMP/flap0.txt" 'NR==26 {sub(/^[^ \t]*/, "0")} NR==27 {sub(/^[^ \t]*/, "0")} {print}'
+refuse flap_length_plus_swl_0 27 "wavemaker 1 flap_length" "$TMP/flap0.txt"
+edit "$G14" "$TMP/nfreq0.txt" 'NR==30 {sub(/^[^ \t]*/, "0")} {print}'
+refuse nfreq_0 30 "wavemaker 1 number of frequencies" "$TMP/nfreq0.txt"
+edit "$G11" "$TMP/trap_vertical.txt" 'NR==26 {sub(/^[^ \t]*/, "0.30,0.05")} {print}'
+refuse trapezoid_vertical_face 24 "obstacle 1 shape" "$TMP/trap_vertical.txt"
+edit "$G11" "$TMP/vlx1.txt" 'NR==19 {sub(/^[^ \t]*/, "1.5")} {print}'
+refuse flat_part_too_long 19 "length of the flat part" "$TMP/vlx1.txt"
+edit "$G11" "$TMP/slope_neg.txt" 'NR==20 {sub(/^[^ \t]*/, "-5")} {print}'
+refuse beach_negative_slope 20 "slope angle" "$TMP/slope_neg.txt"
 # the prescribed-motion file must exist (here: neither in the run folder nor
 # beside the deck)
 mkdir -p "$TMP/nofile"; cp "$W4" "$TMP/nofile/deck.txt"
