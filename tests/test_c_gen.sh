@@ -39,7 +39,7 @@ compare() {
     # an option legacy_f refuses as not supported that the C generator
     # already implements (issue 12: walls, gates, wavemakers, obstacles,
     # BEACH): the C accepts the deck, or refuses it later (another option)
-    if [[ $mf == *"not supported by legacy_f"* ]] && { [ $rc -eq 0 ] || [ "$mf" != "$mc" ]; }; then
+    if ahead_of_legacy_f "$mf" && { [ $rc -eq 0 ] || [ "$mf" != "$mc" ]; }; then
       skip "c_gen $name: C generator ahead of legacy_f (Fortran: $mf; C: ${mc:-accepted})"
       rm -rf "$f" "$c"
       return

@@ -44,7 +44,7 @@ check() {
   # implements (issue 12: walls, obstacles, BEACH): the shifted deck must
   # still give a clean result -- no crash, and when refused one message
   # naming a deck line and nothing written (SKIP "C generator ahead")
-  if [[ $fmsg == *"not supported by legacy_f"* ]] && [ "${msg#"msph: $deck "}" != "${fmsg#"SPHYSICSgen_2D: <stdin> "}" ]; then
+  if ahead_of_legacy_f "$fmsg" && [ "${msg#"msph: $deck "}" != "${fmsg#"SPHYSICSgen_2D: <stdin> "}" ]; then
     [ "$rc" -lt 128 ] || why="$why crashed (status $rc);"
     if [ "$rc" -ne 0 ]; then
       case "$msg" in "msph: $deck line "[0-9]*) ;; *) why="$why message does not name a line;" ;; esac

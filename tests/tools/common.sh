@@ -51,3 +51,12 @@ vrows() {
     else fail "$c $m = $v (reference $r, tolerance $t)"; fi
   done < "$d/$name.tsv"
 }
+# ahead_of_legacy_f MSG: true when MSG is legacy_f's generator refusing, as
+# not supported, an option that msph gen implements (issue 12: interior
+# walls, obstacles, wavemakers, gates, geometry 2 = BEACH)
+ahead_of_legacy_f() {
+  [[ $1 == *"not supported by legacy_f"* ]] &&
+    [[ $1 == *": add interior wall: "* || $1 == *": add obstacle: "* ||
+       $1 == *": add wavemaker: "* || $1 == *": add gate: "* ||
+       $1 == *": geometry: answer 2 "* ]]
+}
