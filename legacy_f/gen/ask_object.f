@@ -1,9 +1,9 @@
       subroutine ask_object(item, prompt, iopt)
 c     ------------------------------------------------------------------
-c     "Add an object?" question of the BOX block.  Interior walls,
-c     obstacles, wavemakers, gates and floating bodies are outside the
-c     legacy_f scope: the answer 1 is refused; any other answer means
-c     "no", as in the legacy (check_flag).
+c     "Add a floating body?" question of the BOX and BEACH blocks.
+c     Floating bodies are outside the legacy_f scope: the answer 1 is
+c     refused; any other answer means "no", as in the legacy
+c     (check_flag).
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
       character*(*) item, prompt

@@ -1,9 +1,10 @@
       subroutine box_2D
 c     ------------------------------------------------------------------
 c     BOX geometry block (spec deck-format.md 3.1): box size, spacing,
-c     floor inclination, periodicity, the object questions (all must be
-c     answered 0 in legacy_f), the container boundaries (with the
-c     Micro-SPH ceiling and cylinders, docs/microsph.md) and the initial
+c     floor inclination, periodicity, the object questions (walls,
+c     obstacles, wavemakers, gates; no floating bodies in legacy_f),
+c     the container boundaries (with the Micro-SPH ceiling and
+c     cylinders, docs/microsph.md) and the initial
 c     fluid configuration (deck-format.md 4.7).
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
@@ -96,17 +97,42 @@ c --- container boundaries, then the Micro-SPH ceiling and cylinders
       call boundary_ceiling_2D
       call boundary_cylinder_2D
 
-c --- B5 .. B9 objects: only 0 is supported
-      call ask_object('add interior wall',
+c --- B5 .. B9 objects (moving-boundaries.md 8): walls, obstacles,
+c     wavemakers, gates; floating bodies stay refused
+      tan_fill = tan_beta
+      call ask_flag('add interior wall',
      &     ' Add an interior wall (1 = yes) ?', iopt_wall)
+      do while (iopt_wall .eq. 1)
+         call wall_2D
+         call ask_flag('add another wall',
+     &        ' Add another wall (1 = yes) ?', iopt_wall)
+      end do
       nbf = np
-      call ask_object('add obstacle',
+      call ask_flag('add obstacle',
      &     ' Add an obstacle (1 = yes) ?', iopt_obst)
+      iopt_obst1 = iopt_obst
+      do while (iopt_obst .eq. 1)
+         call obstacle_2D
+         call ask_flag('add another obstacle',
+     &        ' Add another obstacle (1 = yes) ?', iopt_obst)
+      end do
       nbf = np
-      call ask_object('add wavemaker',
+      call ask_flag('add wavemaker',
      &     ' Add a wavemaker (1 = yes) ?', iopt_wavemaker)
-      call ask_object('add gate',
+      iopt_wm1 = iopt_wavemaker
+      do while (iopt_wavemaker .eq. 1)
+         call wavemaker_2D
+         call ask_flag('add another wavemaker',
+     &        ' Add another wavemaker (1 = yes) ?', iopt_wavemaker)
+      end do
+      call ask_flag('add gate',
      &     ' Add a gate (1 = yes) ?', iopt_gate)
+      iopt_gate1 = iopt_gate
+      do while (iopt_gate .eq. 1)
+         call gate_2D
+         call ask_flag('add another gate',
+     &        ' Add another gate (1 = yes) ?', iopt_gate)
+      end do
       nbfm = np
       call ask_object('add floating body',
      &     ' Add a floating body (1 = yes) ?', iopt_FB)

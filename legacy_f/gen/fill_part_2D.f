@@ -21,7 +21,8 @@ c     ------------------------------------------------------------------
       double precision x, z, xc, zc
       real X2s, Z2s, bcol, Zb, Zinf, bx
       integer i1, i2, i, k, klo, khi, nstart, nsc, nbcc
-      logical ok
+      logical ok, fill_exclude_2D
+      external fill_exclude_2D
 
 c --- the region
       it = 'fill region '//trim(fmt_int(nfill))//' XMin, XMax'
@@ -83,7 +84,7 @@ c --- columns and rows
       nbcc = 0
       Zb = 0.
       do i = i1, i2
-         bcol = real((i-i1)*dx*tan_beta, 4)
+         bcol = real((i-i1)*dx*tan_fill, 4)
          if (i .eq. i1 .and. 0. .lt. Z1) Zb = bcol
          Zinf = min(Zb, bcol)
          klo = int(Zinf/dz)
@@ -92,7 +93,8 @@ c --- columns and rows
          do k = klo, khi
             x = X1 + (i-i1)*dx
             z = Zinf + (k-klo)*dz
-            bx = real((x - i1*dx)*tan_beta, 4)
+            if (fill_exclude_2D(x, z)) goto 50
+            bx = real((x - i1*dx)*tan_fill, 4)
             ok = z .gt. 1.001*bx + 0.25*dz .and.
      &           z .lt. 1.001*Z2 .and.
      &           x .gt. 0.999*XX1 .and.
@@ -109,7 +111,7 @@ c --- columns and rows
                zc = Zinf + (k-klo+0.5)*dz
                ok = xc .le. 1.001*X2 .and. zc .le. 1.001*Z2
                if (ok .and. IBC .eq. 1) then
-                  bx = real((xc - i1*dx)*tan_beta, 4)
+                  bx = real((xc - i1*dx)*tan_fill, 4)
                   ok = zc .gt. 1.001*bx + 0.25*dz .and.
      &                 zc .lt. 1.001*Z2 .and.
      &                 xc .gt. 0.999*XX1 .and.
@@ -124,6 +126,7 @@ c --- columns and rows
                   endif
                endif
             endif
+ 50         continue
          end do
       end do
       write(6,*) ' region ', nfill, ': ', np-nstart,

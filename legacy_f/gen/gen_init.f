@@ -95,6 +95,20 @@ c     Micro-SPH block: absent; the defaults of docs/microsph.md
       ms_ic1 = 0
       ms_ic2 = -1
       ms_nexcl = 0
+
+      iopt_gate1 = 0
+      iopt_obst1 = 0
+      iopt_wm1 = 0
+      ngate = 0
+      nrect = 0
+      ntrap = 0
+      i_lasttrap = 0
+      nwm = 0
+      ln_trap = 0
+      vlx1 = 0.
+      vlx2 = 0.
+      tan_fill = 0.
+      x_stale = 0.d0
       ms_uceil = 0.
       ms_off(1) = 0.d0
       ms_off(2) = 0.d0

@@ -3,10 +3,10 @@ c     ------------------------------------------------------------------
 c     The small files of the generator (file-formats.md 2.4 - 2.9):
 c     matlabin, gate, obstacle, wavemaker, Floating_Bodies.txt,
 c     Tsunami_Landslide.txt (list-directed), and RESTART for start
-c     option 2.  With the legacy_f scope every object flag is 0.
+c     option 2, and fort.66 for the wavemakers after the first one.
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
-      integer iu
+      integer iu, j, n
 
       iu = 24
       call open_out(iu, 'matlabin')
@@ -26,16 +26,59 @@ c     ------------------------------------------------------------------
       endif
 
       call open_out(iu, 'gate')
-      write(iu,*) iopt_gate
+      write(iu,*) iopt_gate1
+      do j = 1, ngate
+         write(iu,*) gt_i1(j)
+         write(iu,*) gt_i2(j)
+         write(iu,*) gt_vx(j), gt_vz(j)
+         write(iu,*) gt_t(j)
+      end do
       close(iu)
 
       call open_out(iu, 'obstacle')
-      write(iu,*) iopt_obst
+      write(iu,*) iopt_obst1
+      do j = 1, nrect
+         write(iu,*) 1
+         write(iu,*) ob_x1(j)
+         write(iu,*) ob_x2(j)
+         write(iu,*) 0.
+         write(iu,*) 0.
+         write(iu,*) ob_zinf(j)
+         write(iu,*) ob_z2(j)
+         write(iu,*) ob_s(j)
+      end do
       close(iu)
 
+c     the first wavemaker goes to wavemaker, the others to fort.66
+c     (the legacy closes the file after the first one, 8.3)
       call open_out(iu, 'wavemaker')
-      write(iu,*) iopt_wavemaker
-      close(iu)
+      write(iu,*) iopt_wm1
+      do j = 1, nwm
+         if (j .eq. 2) then
+            iu = 66
+            call open_out(iu, 'fort.66')
+         endif
+         write(iu,*) wm_type(j)
+         write(iu,*) wm_i1(j)
+         write(iu,*) wm_i2(j)
+         write(iu,*) wm_xc(j)
+         write(iu,*) wm_xs(j)
+         write(iu,*) wm_swl(j)
+         write(iu,*) wm_flap(j)
+         write(iu,*) wm_str(j)
+         write(iu,*) wm_tw(j)
+         write(iu,*) wm_name(j)
+         write(iu,*) wm_nf(j)
+         do n = 1, wm_nf(j)
+            write(iu,*) wm_A(n, j)
+            write(iu,*) wm_T(n, j)
+            write(iu,*) wm_ph(n, j)
+            write(iu,*) wm_t0(n, j)
+         end do
+         if (j .eq. 1) close(iu)
+      end do
+      if (nwm .ge. 2) close(iu)
+      iu = 24
 
       call open_out(iu, 'Floating_Bodies.txt')
       write(iu,*) iopt_FB

@@ -1,0 +1,49 @@
+      logical function fill_exclude_2D(x, z)
+c     ------------------------------------------------------------------
+c     Object exclusion of an SC fill candidate (spec particle-
+c     generation.md 5, moving-boundaries.md 8.3, 8.5); .true. drops
+c     the candidate and its BCC companion.
+c       * BEACH with a wavemaker: drop if x <= X_paddle(z) + dx/2 of
+c         the last wavemaker entered (a BOX makes no paddle test);
+c       * when the last obstacle entered was a trapezoid: the
+c         trapezoids in entry order, the first one rejecting wins.
+c     ------------------------------------------------------------------
+      include 'common_gen.2D'
+      double precision x, z, paddle_x_2D
+      external paddle_x_2D
+      integer t
+      real zf
+
+      fill_exclude_2D = .false.
+      if (i_geometry .eq. 2 .and. iopt_wm1 .eq. 1 .and. nwm .gt. 0)
+     &     then
+         if (.not. (x .gt. paddle_x_2D(nwm, z) + dx/2.)) then
+            fill_exclude_2D = .true.
+            return
+         endif
+      endif
+      if (i_lasttrap .ne. 1) return
+      do t = 1, ntrap
+         if (x .ge. tr_x(4,t)) then
+            continue
+         else if (x .ge. tr_x(3,t)) then
+            zf = real(tr_z(3,t) + (x - tr_x(3,t))*tr_s3(t), 4)
+            if (z .lt. zf + (0.75+0.5)*dz) then
+               fill_exclude_2D = .true.
+               return
+            endif
+         else if (x .ge. tr_x(2,t)) then
+            zf = real((int(tr_z(2,t)/dz) + 1)*dz, 4)
+            if (z .lt. zf + 0.75*dz) then
+               fill_exclude_2D = .true.
+               return
+            endif
+         else if (x .ge. tr_x(1,t)) then
+            zf = real(tr_z(1,t) + (x - tr_x(1,t))*tr_s1(t), 4)
+            if (z .lt. zf + 0.75*dz) then
+               fill_exclude_2D = .true.
+               return
+            endif
+         endif
+      end do
+      end
