@@ -227,11 +227,12 @@ c --- Q13 geometry, Q14 lattice
       call deck_read('I', trim(it))
       i_geometry = dk_vi(1)
       write(6,*) i_geometry
-      if (i_geometry .eq. 2 .or. i_geometry .eq. 3)
+      if (i_geometry .eq. 3)
      &     call gen_fail(dk_ln(1), trim(it), 'answer '//
      &     trim(fmt_int(i_geometry))//' is not supported by '//
      &     'legacy_f (only 1 = BOX)')
-      if (i_geometry .ne. 1) call gen_fail(dk_ln(1), trim(it),
+      if (i_geometry .ne. 1 .and. i_geometry .ne. 2)
+     &     call gen_fail(dk_ln(1), trim(it),
      &     'answer '//trim(fmt_int(i_geometry))//
      &     ' is not one of 1, 2, 3 (legacy stop)')
       it = 'fluid lattice'
@@ -251,8 +252,15 @@ c     than 1 halves the fluid masses
          vnorm_mass = 0.5
       endif
 
-c --- BOX block: geometry, container, fluid
-      call box_2D
+c --- BOX or BEACH block: geometry, container, objects, fluid
+      if (i_geometry .eq. 2 .and. i_msph .eq. 1) call gen_fail(
+     &     ms_ln_open, 'Micro-SPH block', 'the Micro-SPH block needs '//
+     &     'the BOX geometry (geometry answer 1), not 2 = BEACH')
+      if (i_geometry .eq. 1) then
+         call box_2D
+      else
+         call beach_2D
+      endif
 
 c --- Q16 .. Q21 run control
       it = 'tmax, out'

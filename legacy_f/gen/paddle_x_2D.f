@@ -13,7 +13,7 @@ c     ------------------------------------------------------------------
          paddle_x_2D = wm_xc(iw) + 0.5*(1. + (z - wm_swl(iw))/
      &        (wm_flap(iw) + wm_swl(iw)))*wm_str(iw)
       else if (wm_type(iw) .eq. 3) then
-         paddle_x_2D = wm_xs(iw)
+         paddle_x_2D = wm_xf(iw)
       else
          paddle_x_2D = wm_xc(iw)
       endif

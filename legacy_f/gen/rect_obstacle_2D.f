@@ -14,7 +14,7 @@ c     ------------------------------------------------------------------
       character*64 it
       integer kind, ndens, i, k, N1, N2, L1, L2, i0, ia, ie, j, kb
       double precision X1, X2, Z1, Z2, Xtop, xx, zz
-      real sdeg, s, cot, dx1, dz1, hi, Zinf, Zinf2
+      real sdeg, s, cot, dx1, dz1, hi, Zinf, Zinf2, tb
       logical outl
 
       if (nrect .ge. maxrect) call gen_fail(dk_lineno,
@@ -83,12 +83,19 @@ c     ------------------------------------------------------------------
       N2 = nint(X2/dx1)
       L2 = nint(Z2/dz1)
       gen_item = 'rectangular obstacle'
+c     the floor under a column: the BEACH slope from its toe; a BOX
+c     obstacle ignores the floor inclination (8.4: 0 in a BOX)
+      if (i_geometry .eq. 2) then
+         tb = tan_beta
+      else
+         tb = 0.
+      endif
       ia = np + 1
       Zinf = real(Z1, 4)
 
       if (IBC .ne. 1) then
          do i = N1, N2
-            hi = ((i-i0)*dx1)*tan_beta
+            hi = ((i-i0)*dx1)*tb
             Zinf = real(max(Z1, dble(hi)), 4)
             L1 = nint(Zinf/dz1)
             do k = L1, L2
@@ -107,7 +114,7 @@ c     ------------------------------------------------------------------
          end do
       else
 c        left face, column N1, linked forward
-         hi = ((N1-i0)*dx1)*tan_beta
+         hi = ((N1-i0)*dx1)*tb
          Zinf = real(max(Z1, dble(hi)), 4)
          L1 = nint(Zinf/dz1)
          j = np + 1
@@ -117,7 +124,7 @@ c        left face, column N1, linked forward
          end do
          call link_chain_2D(j, np, 1)
 c        right face, column N2, linked backward
-         hi = ((N2-i0)*dx1)*tan_beta
+         hi = ((N2-i0)*dx1)*tb
          Zinf = real(max(Z1, dble(hi)), 4)
          L1 = nint(Zinf/dz1)
          j = np + 1

@@ -59,7 +59,7 @@ c     ------------------------------------------------------------------
          call deck_word(wm_name(iw), trim(it))
          write(6,*) trim(wm_name(iw))
          lnf = dk_lineno
-         call paddle_file_2D(wm_name(iw), lnf, wm_xs(iw))
+         call paddle_file_2D(wm_name(iw), lnf, wm_xf(iw))
          it = 'paddle_SWL'
          write(6,'(A)') ' paddle_SWL ?'
          call deck_read('R', trim(it))
@@ -125,7 +125,7 @@ c     ------------------------------------------------------------------
          wm_t0(n, iw) = dk_vr(1)
          write(6,*) wm_t0(n, iw)
       end do
-      if (itype .ne. 3) wm_xs(iw) = wm_str(iw)/2.
+      wm_xs(iw) = wm_str(iw)/2.
 
       gen_item = 'wavemaker'
       ia = np + 1

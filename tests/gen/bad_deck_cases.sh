@@ -16,7 +16,6 @@ setline 26 2.0 > "$TMP/deck.txt";                      check decimal_in_integer2
 setline 3 4 > "$TMP/deck.txt";                         check beeman 3 "time-stepping scheme"
 setline 3 7 > "$TMP/deck.txt";                         check scheme_7 3 "time-stepping scheme"
 setline 25 1 > "$TMP/deck.txt";                        check floating_body 25 "add floating body"
-setline 15 2 > "$TMP/deck.txt";                        check geometry_2 15 "geometry"
 setline 15 3 > "$TMP/deck.txt";                        check geometry_3 15 "geometry"
 setline 18 -0.03,0.03 > "$TMP/deck.txt";               check negative_dx 18 "particle spacing"
 setline 17 4.0,0 > "$TMP/deck.txt";                    check zero_box 17 "box size"

@@ -20,12 +20,19 @@ if [ ! -f "$r/IPART" ]; then
     if [ -f "$d/IPART" ] && cmp -s "$d/deck.txt" "$r/deck.txt"; then deckdir=${d%/}; break; fi
   done
 fi
+# input files the deck names (the prescribed paddle motion file, W4): a file
+# of REFDIR whose name is the first word of a deck line is copied in first
+inputs=""
+for t in $(awk '{print $1}' "$r/deck.txt" | tr -d '\r' | sort -u); do
+  case $t in */*|.*) continue ;; esac
+  [ -f "$r/$t" ] && [ "$t" != deck.txt ] && { cp "$r/$t" "$w/$t"; chmod u+w "$w/$t"; inputs="$inputs $t"; }
+done
 if ! (cd "$w" && run_gen "$r/deck.txt" > gen.log 2>&1); then
   # an option that is not supported yet (tests/tools/pending_refs.tsv): the
   # generator must stop cleanly, naming the deck line, and write nothing
   pend=$(awk -F'\t' -v f="$(basename "$r")" '$1 == f {print "issue " $2 ": " $3}' "$REPO/tests/tools/pending_refs.tsv")
   msg=$(grep -v '^[[:space:]]*$' "$w/gen.log" | grep -m1 -E 'line [0-9]+:' || tail -1 "$w/gen.log")
-  left=$(cd "$w" && ls | grep -v '^gen\.log$')
+  left=$(cd "$w" && ls | grep -v '^gen\.log$' | grep -vxF -e gen.log $(for t in $inputs; do printf -- '-e %s ' "$t"; done))
   if [ -z "$pend" ]; then fail "$label: generator failed: $(tail -1 "$w/gen.log")"
   elif ! grep -qE 'line [0-9]+:' <<< "$msg"; then fail "$label: refused without naming the deck line: $msg"
   elif [ -n "$left" ]; then fail "$label: refused but wrote: $(echo $left)"
