@@ -1,7 +1,8 @@
       program SPHYSICSgen_2D
 c     ------------------------------------------------------------------
 c     Micro-SPH legacy_f: clean-room particle generator compatible with
-c     the SPHysics 2D v2.2 generator, BOX geometry.
+c     the SPHysics 2D v2.2 generator: BOX and BEACH geometries with
+c     interior walls, obstacles, wavemakers and gates.
 c
 c     Usage, in the run folder:   SPHYSICSgen_2D < deck.txt
 c
@@ -9,7 +10,8 @@ c     The whole deck is read and validated and every particle is
 c     generated in memory before the first file is written, so a bad
 c     deck (message on stderr, exit status 1) leaves the folder as it
 c     was.  Files written: INDAT, IPART, matlabin, gate, obstacle,
-c     wavemaker, Floating_Bodies.txt, Tsunami_Landslide.txt,
+c     wavemaker (fort.66 for further wavemakers), Floating_Bodies.txt,
+c     Tsunami_Landslide.txt,
 c     NORMALS.init (Monaghan BC), RESTART (start option 2),
 c     precision_kind.2D and, when the deck starts with a Micro-SPH
 c     block, MICROSPH.  See docs/decks.md and docs/microsph.md.

@@ -71,9 +71,12 @@ c --- C1 domain, C2 spacing, C3 flat length, C4 slope
       N1 = nint(vlx1/dx)
       s = real((ncx-N1)*dx*tan_beta, 4)
       k0r = nint(s/dz)
-      if (k0r .ge. ncz) call gen_fail(dk_ln(1), trim(it),
-     &     'the slope reaches the top of the domain at the right '//
-     &     'wall (right wall would have fewer than 2 points)')
+c     a slope reaching the top leaves the right wall short or empty
+c     (accepted, as by the legacy); a one-point Monaghan wall would
+c     have no normal
+      if (IBC .eq. 1 .and. k0r .eq. ncz) call gen_fail(dk_ln(1),
+     &     trim(it), 'the slope reaches the top of the domain at the '//
+     &     'right wall (a one-point Monaghan wall has no normal)')
 
 c --- C5 periodicity: none on a BEACH
       it = 'periodicity flags x, y, z'
