@@ -29,6 +29,13 @@ trap 'rm -rf "$TMP"' EXIT INT TERM
 compare() {
   local name=$1 deck=$2 f=$TMP/f_$1 c=$TMP/c_$1 why="" rf rc nf
   mkdir -p "$f" "$c"
+  # an input file the deck names (a paddle's motion file) beside the deck
+  # goes into both run folders, where the legacy generator looks for it
+  local t
+  for t in $(awk '{print $1}' "$deck" | tr -d '\r' | sort -u); do
+    case $t in */*|.*) continue ;; esac
+    [ -f "$(dirname "$deck")/$t" ] && [ "$t" != "$(basename "$deck")" ] && cp "$(dirname "$deck")/$t" "$f/" && cp "$(dirname "$deck")/$t" "$c/"
+  done
   (cd "$f" && "$GEN" < "$deck" > gen.log 2> gen.err); rf=$?
   (cd "$c" && "$MSPH" gen "$deck" > gen.log 2> gen.err); rc=$?
   if [ $rf -ne 0 ]; then

@@ -168,8 +168,8 @@ int beach_2d(struct gen_state *g)
     gen_log_list(g, "i", g->iopt_RaichlenWedge);
     if (g->iopt_RaichlenWedge == 1)
         return gen_fail(g, MSPH_ESCOPE, rd->ln[0], it,
-                        "answer 1 (sliding wedge) is not supported yet; "
-                        "answer 0");
+                        "answer 1 is not supported by legacy_f (no "
+                        "sliding wedge); answer 0");
     check_flag(g, g->iopt_RaichlenWedge, rd->ln[0], it);
     g->nbfm = g->np;
     GEN_TRY(ask_object(g, "add floating body",
