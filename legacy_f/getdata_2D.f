@@ -222,6 +222,11 @@ c     ---- domain and cell grid ----
       xmin = xmin - 0.1*h
       zmax = zmax + 0.1*h
       zmin = zmin - 0.1*h
+      if (iopt_wavemaker .eq. 1 .and. i_paddleType .eq. 2) then
+         write(6, *) 'Correcting xmin for paddle'
+         if (X_PaddleCentre - 1.5*stroke .lt. xmin)
+     &        xmin = X_PaddleCentre - 1.5*stroke
+      endif
       zmax_ini = zmax
       xtrash = 2.*xmax
       ztrash = 0.

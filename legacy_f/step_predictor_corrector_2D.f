@@ -58,6 +58,7 @@ c     ---- predictor: rates at the start-of-step state ----
          up(i) = uo(i) + dt_2*udot(i)
          wp(i) = wo(i) + dt_2*wdot(i)
       enddo
+      call movingObjects_2D(1)
 
 c     ---- corrector: rates at the half-step state ----
       call forces_2D
@@ -108,4 +109,5 @@ c     ---- corrector: rates at the half-step state ----
          up(i) = 2.*up(i) - uo(i)
          wp(i) = 2.*wp(i) - wo(i)
       enddo
+      call movingObjects_2D(2)
       end

@@ -58,6 +58,7 @@ c     Spec algorithm.md 9.3, 17.13 (symplectic).
          up(i) = uo(i) + dt_2*udot(i)
          wp(i) = wo(i) + dt_2*wdot(i)
       enddo
+      call movingObjects_2D(1)
 
 c     ---- rates at the half state ----
       call forces_2D
@@ -86,6 +87,7 @@ c     ---- rates at the half state ----
          xp(i) = xo(i) + dt_2*(uo(i) + up(i))
          zp(i) = zo(i) + dt_2*(wo(i) + wp(i))
       enddo
+      call movingObjects_2D(2)
 
       if (ivar_dt .eq. 1) then
          call variable_time_step_2D

@@ -61,4 +61,5 @@ c     Spec algorithm.md 9.2, 17.13 (Verlet).
          endif
          call EoS_Tait_2D(rhop(i), p(i), cs(i))
       enddo
+      call movingObjects_2D(2)
       end

@@ -203,6 +203,12 @@ static int grid(struct sph_state *s)
     gr->xmin = gr->xmin - 0.1f * h;
     gr->zmax = gr->zmax + 0.1f * h;
     gr->zmin = gr->zmin - 0.1f * h;
+    if (s->bi->iopt_wavemaker == 1 && s->bi->i_paddleType == 2) {
+        /* the flap's widening (moving-boundaries.md 4 item 2) */
+        float xf = s->br->X_PaddleCentre - 1.5f * s->br->stroke;
+        if (xf < gr->xmin)
+            gr->xmin = xf;
+    }
     gr->zmax_ini = gr->zmax;
     gr->xtrash = 2.0f * gr->xmax;
     gr->ztrash = 0.0f;

@@ -1,13 +1,15 @@
 /* step_common.h -- the pieces the predictor-corrector and the symplectic
  * step share (spec algorithm.md 17.12 steps 1-5, 17.13): the first force
  * evaluation with dt_p, the start-of-step copies, the fluid and boundary
- * half steps, and the half-step positions and velocities. */
+ * half steps, the half-step positions and velocities, and the first-half
+ * moving-objects call. */
 #ifndef MSPH_STEP_COMMON_H
 #define MSPH_STEP_COMMON_H
 
 #include "dump_keep_rates_2d.h"
 #include "eos_update.h"
 #include "forces_2d.h"
+#include "movingobjects_2d.h"
 #include "variable_time_step_2d.h"
 
 /* steps 1-5 of 17.12 with half step dt_2; sets *dt_p */
@@ -66,6 +68,7 @@ static inline int step_first_half(struct sph_state *s, float dt_2, float *dt_p)
         s->up[i] = s->uo[i] + dt_2 * s->udot[i];
         s->wp[i] = s->wo[i] + dt_2 * s->wdot[i];
     }
+    movingobjects_2d(s, 1); /* step 6: floating bodies only */
     return MSPH_OK;
 }
 

@@ -67,5 +67,6 @@ int step_predictor_corrector_2d(struct sph_state *s)
         s->up[i] = 2.0f * s->up[i] - s->uo[i];
         s->wp[i] = 2.0f * s->wp[i] - s->wo[i];
     }
+    movingobjects_2d(s, 2);
     return MSPH_OK;
 }

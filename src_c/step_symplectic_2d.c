@@ -48,6 +48,7 @@ int step_symplectic_2d(struct sph_state *s)
         s->xp[i] = s->xo[i] + dt_2 * (s->uo[i] + s->up[i]);
         s->zp[i] = s->zo[i] + dt_2 * (s->wo[i] + s->wp[i]);
     }
+    movingobjects_2d(s, 2); /* the gate with the old dt */
     if (ii->ivar_dt == 1) {
         variable_time_step_2d(s);
         float dt_c = s->sr->dtnew;

@@ -8,6 +8,7 @@
 #include "dump_keep_rates_2d.h"
 #include "eos_update.h"
 #include "forces_2d.h"
+#include "movingobjects_2d.h"
 #include "variable_time_step_2d.h"
 
 int step_verlet_2d(struct sph_state *s)
@@ -69,5 +70,6 @@ int step_verlet_2d(struct sph_state *s)
         }
         eos_update(s, i);
     }
+    movingobjects_2d(s, 2);
     return MSPH_OK;
 }

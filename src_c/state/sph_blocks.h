@@ -58,4 +58,12 @@ struct sph_dumps { /* COMMON /dumps/ */
     SPH_DUMPS(SPH_MEMBER)
 };
 
+struct sph_objects_i { /* COMMON /objects_i/ (gate, wavemaker) */
+    SPH_OBJECTS_I(SPH_MEMBER)
+};
+
+struct sph_objects_r { /* COMMON /objects_r/ (gate, wavemaker) */
+    SPH_OBJECTS_R(SPH_MEMBER)
+};
+
 #endif /* MSPH_SPH_BLOCKS_H */

@@ -36,7 +36,9 @@
     P(nct_max,     NCT_MAX,     30000,  "cells")                             \
     P(nplink_max,  NPLINK_MAX,  120,    "particles of one kind in one cell") \
     P(nregion_max, NREGION_MAX, 32,     "Micro-SPH phase regions")           \
-    P(nphase_max,  NPHASE_MAX,  8,      "Micro-SPH phases")
+    P(nphase_max,  NPHASE_MAX,  8,      "Micro-SPH phases")               \
+    P(nfreq_max,   NFREQ_MAX,   21,     "paddle frequencies: Nfreq < NFREQ_MAX") \
+    P(nprescr_max, NPRESCR_MAX, 20001,  "records of a prescribed paddle motion")
 /* clang-format on */
 #define SPH_PARAM_ENUM(f, c, v, meaning) c = v,
 enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
@@ -68,6 +70,12 @@ enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
 /* PHASE: per phase, 1..nphase_max */
 #define SPH_RANGE_PHASE    "nphase_max"
 #define SPH_DIM_PHASE      [NPHASE_MAX]
+/* FREQ: per paddle frequency, 0..nfreq_max */
+#define SPH_RANGE_FREQ     "0:nfreq_max"
+#define SPH_DIM_FREQ       [NFREQ_MAX + 1]
+/* PRESCR: per record of the prescribed paddle motion, 0..nprescr_max */
+#define SPH_RANGE_PRESCR   "0:nprescr_max"
+#define SPH_DIM_PRESCR     [NPRESCR_MAX + 1]
 /* PAR: per particle */
 #define SPH_RANGE_PAR      "0:npar"
 #define SPH_DIM_PAR        [NPAR + 1]
@@ -122,7 +130,10 @@ enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
     S(msph_r,  mr, SPH_MSPH_R)               \
     A(msph_pi,     SPH_MSPH_PI)              \
     A(msph_pr,     SPH_MSPH_PR)              \
-    S(dumps,   du, SPH_DUMPS)
+    S(dumps,   du, SPH_DUMPS)                \
+    S(objects_i, bi, SPH_OBJECTS_I)          \
+    S(objects_r, br, SPH_OBJECTS_R)          \
+    A(objects_nb,  SPH_OBJECTS_NB)
 
 /* ---- run parameters read from INDAT (spec deck-format.md 6) ---- */
 #define SPH_INDAT_I(X) \
@@ -408,6 +419,39 @@ enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
 #define SPH_DUMPS(X) \
     X(int, ndump,       SCALAR, "number of dump steps", "-") \
     X(int, idump_steps, DUMP,   "the steps at which dump_state_2D writes", "-")
+
+/* ---- moving boundaries: the first gate and the first wavemaker (spec
+ * moving-boundaries.md 2, 3), read by read_objects_2D ---- */
+#define SPH_OBJECTS_I(X) \
+    X(int, iopt_gate,      SCALAR, "1: a gate moves (gate line 1)", "-") \
+    X(int, ngate_ini,      SCALAR, "first gate particle (gate line 2; 1 without a gate)", "-") \
+    X(int, ngate_end,      SCALAR, "last gate particle (gate line 3; 0 without a gate)", "-") \
+    X(int, iopt_wavemaker, SCALAR, "1: a paddle moves (wavemaker line 1)", "-") \
+    X(int, i_paddleType,   SCALAR, "paddle: 1 piston, 2 piston-flap, 3 prescribed motion (wavemaker line 2)", "-") \
+    X(int, nwavemaker_ini, SCALAR, "first paddle particle (wavemaker line 3; 1 without a paddle)", "-") \
+    X(int, nwavemaker_end, SCALAR, "last paddle particle (wavemaker line 4; 0 without a paddle)", "-") \
+    X(int, Nfreq,          SCALAR, "number of paddle frequencies (wavemaker line 12)", "-") \
+    X(int, kw,             SCALAR, "current frequency index k_w (moving-boundaries.md 6.2)", "-") \
+    X(int, kw1,            SCALAR, "next frequency index k_w1 = k_w + 1", "-") \
+    X(int, nprescr,        SCALAR, "records of the prescribed-motion file n_P", "-")
+
+#define SPH_OBJECTS_R(X) \
+    X(float, VXgate,         SCALAR, "gate velocity x (gate line 4)", "m/s") \
+    X(float, VZgate,         SCALAR, "gate velocity z (gate line 4)", "m/s") \
+    X(float, tgate,          SCALAR, "time the gate starts moving (gate line 5)", "s") \
+    X(float, X_PaddleCentre, SCALAR, "paddle centre X_c (wavemaker line 5)", "m") \
+    X(float, paddle_SWL,     SCALAR, "paddle still-water level SWL_p (wavemaker line 7)", "m") \
+    X(float, flap_length,    SCALAR, "flap length L_f below the bed (wavemaker line 8)", "m") \
+    X(float, stroke,         SCALAR, "paddle stroke (wavemaker line 9)", "m") \
+    X(float, A_wavem,        FREQ,   "amplitude A(k); A(0) = 0, A(Nfreq+1) = A(Nfreq)", "m") \
+    X(float, T_wavem,        FREQ,   "period T(k); T(0) = 0, T(Nfreq+1) = T(Nfreq)", "s") \
+    X(float, tw_wavem,       FREQ,   "start time t_w(k); t_w(0) = 0, t_w(Nfreq+1) = 100 tmax", "s") \
+    X(float, t_prescr,       PRESCR, "prescribed motion: time of record j (1..nprescr)", "s") \
+    X(float, x_prescr,       PRESCR, "prescribed motion: paddle x of record j", "m") \
+    X(float, u_prescr,       PRESCR, "prescribed motion: paddle velocity of record j", "m/s")
+
+#define SPH_OBJECTS_NB(X) \
+    X(float, x_ini, NB, "IPART x of boundary particle i, rounded to single (paddle offsets)", "m")
 /* clang-format on */
 
 /* The declarations the lists make (used by the headers named above):

@@ -50,5 +50,13 @@ void FORTRAN_NAME(check_layout)(int *nfail)
     check_true("layout /msph_pi/ i_interface(5)", s->i_interface[5] == 1, "");
     check_true("layout /msph_pr/ anorm(6)", s->anorm[6] == 10.5f, "");
     check_true("layout /msph_pr/ fst_z(npar)", s->fst_z[NPAR] == 11.5f, "");
+    check_true("layout /objects_i/ iopt_gate", s->bi->iopt_gate == 1, "");
+    check_true("layout /objects_i/ nprescr", s->bi->nprescr == 17, "");
+    check_true("layout /objects_r/ VXgate", s->br->VXgate == 0.05f, "");
+    check_true("layout /objects_r/ tw_wavem(nfreq_max)",
+               s->br->tw_wavem[NFREQ_MAX] == 1.75f, "");
+    check_true("layout /objects_r/ u_prescr(nprescr_max)",
+               s->br->u_prescr[NPRESCR_MAX] == 2.25f, "");
+    check_true("layout /objects_nb/ x_ini(nb_max)", s->x_ini[NB_MAX] == 3.25f, "");
     *nfail = unit_failures;
 }

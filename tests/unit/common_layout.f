@@ -45,6 +45,12 @@ c     msph_common_state().
       i_interface(5) = 1
       anorm(6) = 10.5
       fst_z(npar) = 11.5
+      iopt_gate = 1
+      nprescr = 17
+      VXgate = 0.05
+      tw_wavem(nfreq_max) = 1.75
+      u_prescr(nprescr_max) = 2.25
+      x_ini(nb_max) = 3.25
       call check_layout(nfail)
       if (nfail .ne. 0) call exit(1)
       end
