@@ -4,20 +4,45 @@
 # the same bytes as the pure legacy_f run.  Each hybrid runs the short
 # decks that exercise its module (inputs/short, see MAP below), with the
 # debugging dumps of steps 1 and 10 switched on, and every output file is
-# compared with legacy_f's (cmp).
+# compared with legacy_f's (cmp).  A deck named W<n> (the moving-boundary
+# folders W1-W4 of ../shared/sphysics-ref, issue 12) is a run folder made
+# from the reference's generator files, and the hybrid's solver files are
+# compared with the reference's (which legacy_f reproduces byte for byte,
+# tests/test_moving_boundaries.sh).  HYBRID_ONLY="mod ..." checks only
+# those modules (and no all-modules hybrid).
 set -u
 . "$(dirname "$0")/tools/common.sh"
 cd "$REPO"
 w=$(tmpdir); trap 'rm -rf "$w"' EXIT
 export MSPH_DUMP_STEPS=1,10
 
-# the legacy_f runs every hybrid is compared with
-for d in inputs/short/*.txt; do
-  n=$(basename "$d" .txt)
-  "$REPO/tests/tools/run_case.sh" "$d" "$w/ref/$n" >/dev/null 2>&1 || { fail "legacy_f run of $n"; exit 1; }
-done
+# the legacy_f runs every hybrid is compared with (of the short decks
+# named; W<n> need none)
+run_refs() {
+  local k d n
+  for k in $*; do
+    [ "${k#W}" != "$k" ] && continue
+    d=$(ls inputs/short/"$k"_*.txt); n=$(basename "$d" .txt)
+    [ -d "$w/ref/$n" ] && continue
+    "$REPO/tests/tools/run_case.sh" "$d" "$w/ref/$n" >/dev/null 2>&1 || { fail "legacy_f run of $n"; exit 1; }
+  done
+}
 
 deck_of() { ls inputs/short/"$1"_*.txt; }
+# run_ref_folder W DIR PROG: the solver inputs of reference folder W<n>_* in
+# DIR (precision_kind.2D from the deck's last answer), PROG run there
+run_ref_folder() {
+  local r; r=$(ls -d "$REF/$1"_* | head -1); local d=$2 f pf k
+  mkdir -p "$d"
+  for f in INDAT IPART gate wavemaker Tsunami_Landslide.txt Floating_Bodies.txt NORMALS.init matlabin; do
+    [ -e "$r/$f" ] && cp "$r/$f" "$d/"
+  done
+  pf=$(awk 'NR == 11 {print $1}' "$r/wavemaker"); [ -n "$pf" ] && [ -e "$r/$pf" ] && cp "$r/$pf" "$d/"
+  chmod -R u+w "$d"
+  k=$(grep -v '^[[:space:]]*$' "$r/deck.txt" | tail -1 | awk '{print ($1 == 2) ? 8 : 4}')
+  echo "           $k   XZ kind of the solver positions: 4 single, 8 double (deck answer 1 / 2)" > "$d/precision_kind.2D"
+  (cd "$d" && "$3" > solve.log 2>&1)
+}
 # module -> the short decks that exercise it (default: s04 s05)
 declare -A MAP=(
   [kernel_gaussian_2d]="s01" [kernel_quadratic_2d]="s02" [kernel_cubic_2d]="s03 s05"
@@ -43,6 +68,8 @@ declare -A MAP=(
   [poute_microsph_2d]="s10 s11"
   [forces_2d]="s04 s05 s10" [cell_pairs_2d]="s04 s05 s10" [celij_2d]="s04 s05 s10"
   [self_2d]="s04 s05 s10" [variable_time_step_2d]="s04 s05 s10"
+  [movingobjects_2d]="W1 W3" [movinggate_2d]="W1" [movingpaddle_2d]="W2 W3 W4"
+  [read_objects_2d]="s04 W4"
 )
 
 # check_hybrid NAME "MODULES" "DECKS": build, run each deck, compare
@@ -52,6 +79,15 @@ check_hybrid() {
     fail "hybrid $name: build failed: $(grep -m1 -iE 'error|undefined' "$w/$name.build.log")"; return
   fi
   for k in $decks; do
+    if [ "${k#W}" != "$k" ]; then
+      if [ ! -d "$REF" ]; then bad="$bad $k(no $REF)"; continue; fi
+      local r; r=$(ls -d "$REF/$k"_* | head -1)
+      run_ref_folder "$k" "$out/$k" "$BIN/hy_$name" || { bad="$bad $k(run failed)"; continue; }
+      local files; files=$(cd "$r" && ls $SOLVER_FILES_GLOB 2>/dev/null)
+      local diff; diff=$(cmp_files "$r" "$out/$k" $files)
+      [ -n "$diff" ] && bad="$bad $k:$diff"
+      continue
+    fi
     local d; d=$(deck_of "$k"); local n; n=$(basename "$d" .txt)
     GEN=$BIN/SPHYSICSgen_2D SOLVE=$BIN/hy_$name "$REPO/tests/tools/run_case.sh" "$d" "$out/$n" >/dev/null 2>&1 ||
       { bad="$bad $n(run failed)"; continue; }
@@ -64,11 +100,18 @@ check_hybrid() {
   else pass "hybrid $name (decks $decks identical to legacy_f)"; fi
 }
 BUILD=$REPO/build
-export -f check_hybrid deck_of cmp_files pass fail
-export w BIN REPO BUILD
+export -f check_hybrid deck_of run_ref_folder cmp_files pass fail
+export w BIN REPO BUILD REF SOLVER_FILES_GLOB
 
 mods=$(make -s --no-print-directory print-MODULES)
+if [ -n "${HYBRID_ONLY:-}" ]; then
+  run_refs $(for m in $HYBRID_ONLY; do echo "${MAP[$m]:-s04 s05}"; done)
+  for m in $HYBRID_ONLY; do echo "$m ${MAP[$m]:-s04 s05}"; done |
+    xargs -P 2 -L 1 bash -c 'check_hybrid "$0" "$0" "${*}"'
+  exit 0
+fi
 for m in $mods; do echo "$m ${MAP[$m]:-s04 s05}"; done |
   xargs -P 2 -L 1 bash -c 'check_hybrid "$0" "$0" "${*}"'
-all_decks=$(for d in inputs/short/*.txt; do basename "$d" | cut -d_ -f1; done | tr '\n' ' ')
+run_refs $(for d in inputs/short/*.txt; do basename "$d" | cut -d_ -f1; done)
+all_decks="$(for d in inputs/short/*.txt; do basename "$d" | cut -d_ -f1; done | tr '\n' ' ')W1 W2 W3 W4"
 check_hybrid all "$mods" "$all_decks"
