@@ -13,8 +13,8 @@ c     Spec moving-boundaries.md 2, 3, 9; file-formats.md 2.4-2.7.
       character*24 files(4)
       character*256 line
       character*40 fname
-      integer k, nl, iflg, ios, n, i, nmove
-      real phase, dummy, tr, xr, ur
+      integer k, nl, iflg, ios, n, i, nmove, nfar
+      real phase, dummy, tr, xr, ur, xl, zs
       data files /'gate', 'wavemaker', 'Tsunami_Landslide.txt',
      &     'Floating_Bodies.txt'/
 
@@ -181,4 +181,24 @@ c     moves (a second gate or wavemaker)
      &     ' moving-boundary particles never move (only the first'//
      &     ' gate and the first wavemaker do: moving-boundaries.md'//
      &     ' 9 item 2)'
+c     paddle particles away from the paddle line (the generator's stale
+c     companion of the first Dalrymple row)
+      nfar = 0
+      if (iopt_wavemaker .eq. 1) then
+         do i = nwavemaker_ini, nwavemaker_end
+            xl = X_PaddleCentre
+            if (i_paddleType .eq. 2) then
+               zs = zp(i)
+               xl = X_PaddleCentre + (0.5*(1. + (zs - paddle_SWL)
+     &              /(paddle_SWL + flap_length)))*stroke
+            else if (i_paddleType .eq. 3) then
+               xl = x_prescr(1)
+            endif
+            if (abs(x_ini(i) - xl) .gt. dx) nfar = nfar + 1
+         enddo
+      endif
+      if (nfar .gt. 0) write(6, '(a, i0, a)') 'note: wavemaker: ',
+     &     nfar, ' paddle particles lie more than dx from the paddle'//
+     &     ' line and move with it (the generator''s stale'//
+     &     ' companion: moving-boundaries.md 9 item 4)'
       end

@@ -9,6 +9,7 @@
  * legacy_f/read_objects_2D.f). */
 #include "read_objects_2d.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -244,5 +245,29 @@ int read_objects_2d(struct sph_state *s)
                "first gate and the first wavemaker do: moving-boundaries.md 9 "
                "item 2)\n",
                nmove);
+    /* paddle particles away from the paddle line (the generator's stale
+     * companion of the first Dalrymple row) */
+    int nfar = 0;
+    if (bi->iopt_wavemaker == 1) {
+        for (int i = bi->nwavemaker_ini; i <= bi->nwavemaker_end; i++) {
+            float xl = br->X_PaddleCentre;
+            if (bi->i_paddleType == 2) {
+                float zs = (float)s->zp[i];
+                xl = br->X_PaddleCentre +
+                     (0.5f * (1.0f + (zs - br->paddle_SWL) /
+                                         (br->paddle_SWL + br->flap_length))) *
+                         br->stroke;
+            } else if (bi->i_paddleType == 3) {
+                xl = br->x_prescr[1];
+            }
+            if (fabsf(s->x_ini[i] - xl) > s->ir->dx)
+                nfar = nfar + 1;
+        }
+    }
+    if (nfar > 0)
+        printf("note: wavemaker: %d paddle particles lie more than dx from "
+               "the paddle line and move with it (the generator's stale "
+               "companion: moving-boundaries.md 9 item 4)\n",
+               nfar);
     return MSPH_OK;
 }

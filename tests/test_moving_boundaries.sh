@@ -5,7 +5,9 @@
 # generator files are copied into a fresh folder (with precision_kind.2D
 # written as the generator writes it) and legacy_f's SPHYSICS_2D and
 # msph solve are run there; every stored solver file must be
-# byte-identical.  (The generator part of issue 12 is checked elsewhere:
+# byte-identical, and the solver log must hold the note: line of the
+# legacy behaviour (moving-boundaries.md 9) that the folder reproduces.
+# (The generator part of issue 12 is checked elsewhere:
 # these runs do not need it.)  Then the refusal of moving-boundaries.md 9
 # item 1: a piston with two frequencies and t_w(1) >= 0 must stop both
 # solvers before any solver file is written, naming the wavemaker file,
@@ -33,10 +35,10 @@ solve() {
   else (cd "$2" && "$BIN/msph" solve --quiet > solve.log 2>&1); fi
 }
 
-# folder and XZ kind
-for fk in W1_box_gate_wall_dalrymple:4 W2_beach_piston_obstacle_dalrymple_double:8 \
-          W3_beach_flap_monaghan_second_paddle:4 W4_beach_trapezoid_prescribed_paddle_symplectic:4; do
-  fo=${fk%:*}; k=${fk#*:}; r=$REF/$fo
+# folder:XZ kind:the item of moving-boundaries.md 9 its note names
+for fk in W1_box_gate_wall_dalrymple:4:6 W2_beach_piston_obstacle_dalrymple_double:8:4 \
+          W3_beach_flap_monaghan_second_paddle:4:2 W4_beach_trapezoid_prescribed_paddle_symplectic:4:5; do
+  fo=${fk%%:*}; k=${fk#*:}; item=${k#*:}; k=${k%:*}; r=$REF/$fo
   if [ ! -d "$r" ]; then skip "$fo: not in $REF"; continue; fi
   files=$(cd "$r" && ls $SOLVER_FILES_GLOB 2>/dev/null)
   for p in f c; do
@@ -46,6 +48,9 @@ for fk in W1_box_gate_wall_dalrymple:4 W2_beach_piston_obstacle_dalrymple_double
     bad=$(cmp_files "$r" "$d" $files)
     if [ -n "$bad" ]; then fail "$label: solver files differ:$bad"
     else pass "$label: $(echo $files | wc -w) solver files identical"; fi
+    note=$(grep -m1 "^note: .*moving-boundaries.md 9 item $item)" "$d/solve.log")
+    if [ -n "$note" ]; then pass "$label: $note"
+    else fail "$label: no note: line naming moving-boundaries.md 9 item $item in the solver log"; fi
     rm -rf "$d"
   done
 done
