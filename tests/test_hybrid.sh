@@ -9,7 +9,8 @@
 # from the reference's generator files, and the hybrid's solver files are
 # compared with the reference's (which legacy_f reproduces byte for byte,
 # tests/test_moving_boundaries.sh).  HYBRID_ONLY="mod ..." checks only
-# those modules (and no all-modules hybrid).
+# those modules (and no all-modules hybrid), HYBRID_ONLY=all only the
+# all-modules hybrid.
 set -u
 . "$(dirname "$0")/tools/common.sh"
 cd "$REPO"
@@ -104,14 +105,15 @@ export -f check_hybrid deck_of run_ref_folder cmp_files pass fail
 export w BIN REPO BUILD REF SOLVER_FILES_GLOB
 
 mods=$(make -s --no-print-directory print-MODULES)
-if [ -n "${HYBRID_ONLY:-}" ]; then
+if [ -n "${HYBRID_ONLY:-}" ] && [ "$HYBRID_ONLY" != all ]; then
   run_refs $(for m in $HYBRID_ONLY; do echo "${MAP[$m]:-s04 s05}"; done)
   for m in $HYBRID_ONLY; do echo "$m ${MAP[$m]:-s04 s05}"; done |
     xargs -P 2 -L 1 bash -c 'check_hybrid "$0" "$0" "${*}"'
   exit 0
 fi
-for m in $mods; do echo "$m ${MAP[$m]:-s04 s05}"; done |
-  xargs -P 2 -L 1 bash -c 'check_hybrid "$0" "$0" "${*}"'
+[ "${HYBRID_ONLY:-}" = all ] ||
+  for m in $mods; do echo "$m ${MAP[$m]:-s04 s05}"; done |
+    xargs -P 2 -L 1 bash -c 'check_hybrid "$0" "$0" "${*}"'
 run_refs $(for d in inputs/short/*.txt; do basename "$d" | cut -d_ -f1; done)
 all_decks="$(for d in inputs/short/*.txt; do basename "$d" | cut -d_ -f1; done | tr '\n' ' ')W1 W2 W3 W4"
 check_hybrid all "$mods" "$all_decks"
