@@ -11,7 +11,10 @@
 # these runs do not need it.)  Then the refusal of moving-boundaries.md 9
 # item 1: a piston with two frequencies and t_w(1) >= 0 must stop both
 # solvers before any solver file is written, naming the wavemaker file,
-# its line and the reason; with t_w(1) < 0 both run and agree.
+# its line and the reason; with t_w(1) < 0 both run and agree.  The W1
+# gate with t_gate = 0 under Verlet and symplectic: both agree and the gate
+# moves.  Bad input (a missing motion file, a gate range beyond nb, a
+# paddle type 4): both stop before any PART file, naming the file.
 set -u
 . "$(dirname "$0")/tools/common.sh"
 if [ ! -d "$REF" ]; then skip "moving boundaries: $REF not found"; exit 0; fi
@@ -90,4 +93,51 @@ if [ -d "$r" ]; then
   elif [ -n "$bad" ]; then fail "two frequencies, t_w(1) < 0: legacy_f and msph differ:$bad"
   else pass "two frequencies, t_w(1) < 0: legacy_f and msph give the same $(echo $files | wc -w) solver files"; fi
 fi
+
+# ---- the gate under the other integrators (t_gate = 0, a short run):
+# legacy_f and msph agree (symplectic: the old dt, Verlet: this step's) ----
+r=$REF/W1_box_gate_wall_dalrymple
+if [ -d "$r" ]; then
+  for alg in 2:Verlet 3:symplectic; do
+    for p in f c; do
+      d=$w/gate${alg%:*}.$p; prepare "$d" "$r" 4
+      awk 'NR == 5 {print "   0.00000000"; next} {print}' "$r/gate" > "$d/gate"
+      awk -v a="${alg%:*}" 'NR == 2 {print "           " a; next}
+           NR == 31 {print "   5.00000000E-03"; next} NR == 32 {print "   2.50000000E-03"; next}
+           NR == 45 {print "          40"; next} {print}' \
+        "$r/INDAT" > "$d/INDAT"
+      solve $p "$d" || fail "gate, ${alg#*:} ($p): solver failed: $(tail -1 "$d/solve.log")"
+    done
+    files=$(cd "$w/gate${alg%:*}.f" && ls $SOLVER_FILES_GLOB 2>/dev/null)
+    bad=$(cmp_files "$w/gate${alg%:*}.f" "$w/gate${alg%:*}.c" $files)
+    # the 81 gate particles carry (VX, VZ) = (0.05, 0.9) in the first snapshot
+    moved=$(grep -c '0.50000001E-01  0.89999998E+00' "$w/gate${alg%:*}.f/PART_0001" 2>/dev/null)
+    if [ -z "$files" ]; then fail "gate, ${alg#*:}: legacy_f wrote no solver file"
+    elif [ -n "$bad" ]; then fail "gate, ${alg#*:}: legacy_f and msph differ:$bad"
+    elif [ "$moved" != 81 ]; then fail "gate, ${alg#*:}: $moved gate particles with the gate velocity in PART_0001, not 81"
+    else pass "gate, ${alg#*:}, t_gate = 0: legacy_f and msph give the same $(echo $files | wc -w) solver files"; fi
+  done
+fi
+
+# ---- bad moving-object input: both solvers stop naming the file ----
+# badcase LABEL FOLDER KIND FILE-IN-MESSAGE EDIT: EDIT runs in the prepared folder
+badcase() {
+  local label=$1 r=$REF/$2 k=$3 want=$4 edit=$5 p d prog rc
+  [ -d "$r" ] || return 0
+  for p in f c; do
+    prog=$([ $p = f ] && echo legacy_f || echo msph)
+    d=$w/bad.$p; rm -rf "$d"; prepare "$d" "$r" "$k"; (cd "$d" && eval "$edit")
+    solve $p "$d"; rc=$?
+    if [ $rc -eq 0 ]; then fail "$label ($prog): not refused"
+    elif ls "$d"/PART_* > /dev/null 2>&1; then fail "$label ($prog): refused but wrote PART files"
+    elif ! grep -q "$want" "$d/solve.log"; then fail "$label ($prog): the message does not name $want: $(tail -1 "$d/solve.log")"
+    else pass "$label ($prog): $(grep -m1 "$want" "$d/solve.log")"; fi
+  done
+}
+badcase "prescribed motion file missing" W4_beach_trapezoid_prescribed_paddle_symplectic 4 \
+  "paddle_W4.dat" "rm paddle_W4.dat"
+badcase "gate range beyond nb" W1_box_gate_wall_dalrymple 4 "gate line 3" \
+  "awk 'NR == 3 {print \"       99999\"; next} {print}' gate > g && mv g gate"
+badcase "paddle type 4" W2_beach_piston_obstacle_dalrymple_double 8 "wavemaker line 2" \
+  "awk 'NR == 2 {print \"           4\"; next} {print}' wavemaker > g && mv g wavemaker"
 exit $FAILED
