@@ -49,6 +49,9 @@ static int read_gate(struct sph_state *s, ld_reader *rd)
         (st = ld_read_int(rd, "last gate particle", &bi->ngate_end, e)) ||
         (st = ld_read(rd, "RR", "VX VZ", e)))
         return st;
+    if (rd->ln[1] != rd->ln[0]) /* the legacy reads both from one line */
+        return msph_error_set(e, MSPH_EINPUT, "gate", rd->ln[0], "VX VZ",
+                              "not two numbers on one line");
     br->VXgate = rd->vr[0];
     br->VZgate = rd->vr[1];
     if ((st = ld_read_real4(rd, "t_gate", &br->tgate, e)))

@@ -138,6 +138,8 @@ badcase "prescribed motion file missing" W4_beach_trapezoid_prescribed_paddle_sy
   "paddle_W4.dat" "rm paddle_W4.dat"
 badcase "gate range beyond nb" W1_box_gate_wall_dalrymple 4 "gate line 3" \
   "awk 'NR == 3 {print \"       99999\"; next} {print}' gate > g && mv g gate"
+badcase "gate VX, VZ on two lines" W1_box_gate_wall_dalrymple 4 "gate line 4" \
+  "awk 'NR == 4 {print \"   5.00000007E-02\"; print \"  0.899999976\"; next} {print}' gate > g && mv g gate"
 badcase "paddle type 4" W2_beach_piston_obstacle_dalrymple_double 8 "wavemaker line 2" \
   "awk 'NR == 2 {print \"           4\"; next} {print}' wavemaker > g && mv g wavemaker"
 exit $FAILED
