@@ -43,4 +43,8 @@ int boundary_beach_2d(struct gen_state *g);
  * and of the moving boundary particles (walls, gates) */
 void default_links_2d(struct gen_state *g);
 
+/* notes_objects_2d.c: the log's note lines of the family's legacy
+ * behaviours (moving-boundaries.md 9 items 2, 3, 12) */
+void notes_objects_2d(struct gen_state *g);
+
 #endif /* MSPH_GEN_OBJECTS_H */

@@ -11,6 +11,7 @@
 #include "gen_checks.h"
 #include "gen_deck.h"
 #include "gen_msg.h"
+#include "gen_objects.h"
 #include "gen_particles.h"
 #include "gen_state.h"
 #include "gen_write.h"
@@ -22,6 +23,7 @@ static int gen_all(struct gen_state *g)
     boundary_pressure_2d(g);
     timestep_checks_2d(g);
     GEN_TRY(check_position_2d(g));
+    notes_objects_2d(g);
     if (g->IBC == 1)
         GEN_TRY(normals_2d(g));
 
