@@ -20,10 +20,10 @@ FOLDERS="$G/G12_box_two_walls_two_gates_obstacle $G/G14_box_flap_dalrymple_two_w
  $G/G13_beach_monaghan_piston_obstacles_double $REF/W2_beach_piston_obstacle_dalrymple_double
  $REF/W3_beach_flap_monaghan_second_paddle $REF/W4_beach_trapezoid_prescribed_paddle_symplectic"
 
-# the reference folders: generator files identical (a refusal is a FAIL here)
+# the reference folders: generator files identical (GEN_ONLY=1; a refusal is a FAIL here)
 for r in $FOLDERS; do
   [ -d "$r" ] || { fail "c_gen_objects: $r missing"; continue; }
-  out=$(GEN="$MSPH gen" GEN_TAKES_PATH=1 SOLVE="$MSPH solve --quiet" \
+  out=$(GEN="$MSPH gen" GEN_TAKES_PATH=1 GEN_ONLY=1 \
         "$REPO/tests/tools/check_ref_folder.sh" "$r")
   case $out in
     PASS*"generator files identical"*) pass "c_gen_objects ${out#PASS }" ;;

@@ -3,7 +3,7 @@
 # wavemakers, gates and the BEACH geometry (issue 12, generator part;
 # spec moving-boundaries.md 8, 9).  Every reference folder below must give
 # byte-identical generator files through tests/tools/check_ref_folder.sh
-# (the W folders: "generator files identical", whatever the solver does),
+# (the W folders: their generator files only, GEN_ONLY=1),
 # and fort.66 (further wavemakers) must match where the folder keeps one.
 # Then the refusals added with this family: each must stop with a non-zero
 # status, name the deck line and item, and write nothing.
@@ -23,7 +23,7 @@ for f in generator/G12_box_two_walls_two_gates_obstacle \
          W2_beach_piston_obstacle_dalrymple_double \
          W3_beach_flap_monaghan_second_paddle \
          W4_beach_trapezoid_prescribed_paddle_symplectic; do
-  out=$(GEN=$GEN "$REPO/tests/tools/check_ref_folder.sh" "$REF/$f" 2>&1)
+  out=$(GEN=$GEN GEN_ONLY=1 "$REPO/tests/tools/check_ref_folder.sh" "$REF/$f" 2>&1)
   case $out in
     "PASS "*"generator files identical"*) pass "objects ${f#generator/}: generator files identical" ;;
     *) fail "objects ${f#generator/}: $out" ;;

@@ -4,7 +4,8 @@
 # generator file stored in REFDIR byte for byte, then (if REFDIR holds
 # solver outputs) runs the solver there and compares every stored solver
 # file.  The programs are $GEN (see run_gen in common.sh) and $SOLVE (run in
-# the folder), by default legacy_f's.  V3_restart-style folders
+# the folder), by default legacy_f's (GEN_ONLY=1: the generator files
+# only).  V3_restart-style folders
 # (INDAT.stage1 present) are run in two stages.  Prints one PASS/FAIL line.
 set -u
 . "$(dirname "$0")/common.sh"
@@ -49,7 +50,7 @@ want=$(grep -v '^[[:space:]]*$' "$r/deck.txt" | tail -1 | awk '{print ($1 == 2) 
 got=$(awk 'NR==1 {print $1}' "$w/precision_kind.2D" 2>/dev/null)
 [ "$got" = "$want" ] || bad="$bad precision_kind.2D(kind=$got, deck says $want)"
 if [ -n "$bad" ]; then fail "$label: generator files differ:$bad"; exit 0; fi
-if [ $solver_ref = 0 ]; then
+if [ $solver_ref = 0 ] || [ "${GEN_ONLY:-0}" = 1 ]; then
   pass "$label (generator files identical)"; exit 0
 fi
 start=$(date +%s)
