@@ -15,17 +15,6 @@
 #include "gen_objects.h"
 #include "gen_particles.h"
 
-/* links of the particles ia..np: an open polyline, forward or backward */
-static void chain(struct gen_state *g, int ia, int fwd)
-{
-    int ie = g->np;
-    for (int j = ia; j <= ie; j++) {
-        int lo = j > ia ? j - 1 : j, hi = j < ie ? j + 1 : j;
-        g->iprev[j] = fwd ? lo : hi;
-        g->inext[j] = fwd ? hi : lo;
-    }
-}
-
 int boundary_beach_2d(struct gen_state *g)
 {
     int i, k, N, N1, M1, L, ia;
@@ -41,7 +30,7 @@ int boundary_beach_2d(struct gen_state *g)
         for (k = 0; k <= L; k++)
             GEN_TRY(add_particle(g, 0.0, k * dz));
         if (g->IBC == 1)
-            chain(g, ia, 0);
+            link_chain_2d(g, ia, g->np, -1);
         else
             for (k = 0; k <= L; k++)
                 GEN_TRY(add_particle(g, -dx / 2.f, (k - 0.5f) * dz));
@@ -51,7 +40,7 @@ int boundary_beach_2d(struct gen_state *g)
     for (k = g->k0r; k <= L; k++)
         GEN_TRY(add_particle(g, N * dx, k * dz));
     if (g->IBC == 1)
-        chain(g, ia, 1);
+        link_chain_2d(g, ia, g->np, 1);
     else
         for (k = g->k0r; k <= L; k++)
             GEN_TRY(add_particle(g, (N + 0.5f) * dx, (k - 0.5f) * dz));
@@ -61,12 +50,12 @@ int boundary_beach_2d(struct gen_state *g)
         ia = g->np + 1;
         for (i = 0; i <= M1; i++)
             GEN_TRY(add_particle(g, i * dx, 0.0));
-        chain(g, ia, 1);
+        link_chain_2d(g, ia, g->np, 1);
         gen_log_list(g, "ci", " slope starts at ", g->np + 1);
         ia = g->np + 1;
         for (i = M1 + 1; i <= N; i++)
             GEN_TRY(add_particle(g, i * dx, ((i - M1 - 1) * dx) * t));
-        chain(g, ia, 1);
+        link_chain_2d(g, ia, g->np, 1);
     } else {
         for (i = 1; i <= N1 - 1; i++)
             GEN_TRY(add_particle(g, i * dx, 0.0));

@@ -39,8 +39,12 @@ int beach_2d(struct gen_state *g);
 /* boundary_beach_2d.c: the BEACH container (8.6) */
 int boundary_beach_2d(struct gen_state *g);
 
-/* default_links_2d.c: the legacy default links at the ends of the fixed
+/* links_default_2d.c: the legacy default links at the ends of the fixed
  * and of the moving boundary particles (walls, gates) */
-void default_links_2d(struct gen_state *g);
+void links_default_2d(struct gen_state *g);
+
+/* link_chain_2d.c: Monaghan links of the open polyline ia..ie, idir = 1
+ * forward, -1 backward */
+void link_chain_2d(struct gen_state *g, int ia, int ie, int idir);
 
 #endif /* MSPH_GEN_OBJECTS_H */

@@ -36,18 +36,6 @@ static void column(const struct gen_state *g, int i, int i0, float dx1,
     *L1 = fort_nint(*zinf / dz1);
 }
 
-/* a Monaghan face from particle ia to the last one: forward (first:
- * itself, i+1; last: i-1, itself) or backward */
-static void link_face(struct gen_state *g, int ia, int fwd)
-{
-    int ie = g->np;
-    for (int j = ia; j <= ie; j++) {
-        int lo = j > ia ? j - 1 : j, hi = j < ie ? j + 1 : j;
-        g->iprev[j] = fwd ? lo : hi;
-        g->inext[j] = fwd ? hi : lo;
-    }
-}
-
 int obstacle_2d(struct gen_state *g, int n)
 {
     ld_reader *rd = &g->rd;
@@ -176,7 +164,7 @@ int obstacle_2d(struct gen_state *g, int n)
             GEN_TRY(add_particle(
                 g, X1 + (double)(((float)(k - L1) * cot) * dx1),
                 (double)((float)k * dz1)));
-        link_face(g, ib, 1);
+        link_chain_2d(g, ib, g->np, 1);
         /* right face */
         column(g, N2, i0, dx1, dz1, Z1, &zinf, &L1);
         ib = g->np + 1;
@@ -186,7 +174,7 @@ int obstacle_2d(struct gen_state *g, int n)
                 X1 + (double)((float)(N2 - N1) * dx1) +
                     (double)(((float)(k - L1) * cot) * dx1),
                 (double)((float)k * dz1)));
-        link_face(g, ib, 0);
+        link_chain_2d(g, ib, g->np, -1);
         /* bottom face, top face */
         for (int face = 0; face < 2; face++) {
             k = face == 0 ? fort_nint_r8(Z1 / dz1) : L2;
@@ -197,7 +185,7 @@ int obstacle_2d(struct gen_state *g, int n)
                     X1 + (double)((float)(i - N1) * dx1) +
                         (double)(((float)(k - L1) * cot) * dx1),
                     (double)((float)k * dz1)));
-            link_face(g, ib, face == 1);
+            link_chain_2d(g, ib, g->np, face == 1 ? 1 : -1);
         }
     }
     gen_log_list(g, "cicici", " obstacle ", n, ": particles ", ia, " to ",

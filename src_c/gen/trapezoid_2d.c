@@ -88,10 +88,7 @@ int trapezoid_2d(struct gen_state *g, int n, int iline)
                 xe = (float)x;
         }
         if (g->IBC == 1)
-            for (j = ib; j <= g->np; j++) {
-                g->iprev[j] = j > ib ? j - 1 : j;
-                g->inext[j] = j < g->np ? j + 1 : j;
-            }
+            link_chain_2d(g, ib, g->np, 1);
     }
     gen_log_list(g, "cicici", " obstacle ", n, " (trapezoid): particles ", ia,
                  " to ", g->np);

@@ -216,12 +216,8 @@ int wavemaker_2d(struct gen_state *g, int n)
     }
     g->wm_x = X;
     ie = g->np;
-    if (g->IBC == 1) {
-        for (j = ia; j <= ie; j++) {
-            g->iprev[j] = j < ie ? j + 1 : j;
-            g->inext[j] = j > ia ? j - 1 : j;
-        }
-    }
+    if (g->IBC == 1)
+        link_chain_2d(g, ia, ie, -1);
     w->i1 = ia;
     w->i2 = ie;
     gen_log_list(g, "cicici", " wavemaker ", n, ": particles ", ia, " to ",
