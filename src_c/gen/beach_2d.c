@@ -129,10 +129,12 @@ int beach_2d(struct gen_state *g)
     check_flag(g, g->iopt_wavemaker, rd->ln[0], it);
     snprintf(g->gen_item, sizeof g->gen_item, "domain size and particle spacing");
     g->gen_line = g->ln_dxdz;
-    GEN_TRY(boundary_beach_2d(g));
+    if (g->IBC == 1)
+        GEN_TRY(beach_monaghan_2d(g));
+    else
+        GEN_TRY(beach_dalrymple_2d(g));
 
     /* C7 obstacles, C8 wavemakers, C9 gates */
-    g->nbf = g->np;
     GEN_TRY(ask_object(g, "add obstacle", " Add an obstacle (1 = yes) ?",
                        &g->iopt_obst, 1));
     for (n = 1; n == 1 || j == 1; n++) {

@@ -36,8 +36,10 @@ int fill_exclude_2d(const struct gen_state *g, double x, double z);
 /* beach_2d.c: the BEACH block C1 .. C14 (3.2) */
 int beach_2d(struct gen_state *g);
 
-/* boundary_beach_2d.c: the BEACH container (8.6) */
-int boundary_beach_2d(struct gen_state *g);
+/* beach_dalrymple_2d.c, beach_monaghan_2d.c: the BEACH container (8.6)
+ * with Dalrymple and with Monaghan BC; nbf = np after it */
+int beach_dalrymple_2d(struct gen_state *g);
+int beach_monaghan_2d(struct gen_state *g);
 
 /* links_default_2d.c: the legacy default links at the ends of the fixed
  * and of the moving boundary particles (walls, gates) */
