@@ -21,13 +21,21 @@ int wavemaker_2d(struct gen_state *g, int n);
 /* paddle_x_2d.c: the x of wavemaker w at height z (8.3) */
 double paddle_x_2d(const struct gen_wm *w, double z);
 
-/* obstacle_2d.c: obstacle n (4.2): the shape, then a rectangle (8.4) or
+/* obstacle_2d.c: obstacle n (4.2): the shape, then rect_obstacle_2d or
  * trapezoid_2d */
 int obstacle_2d(struct gen_state *g, int n);
+
+/* rect_obstacle_2d.c: obstacle n a rectangular block (8.4); iline = the
+ * line of the shape answer */
+int rect_obstacle_2d(struct gen_state *g, int n, int iline);
 
 /* trapezoid_2d.c: a trapezoid obstacle, corners asked here (8.5); iline =
  * the line of the shape answer */
 int trapezoid_2d(struct gen_state *g, int n, int iline);
+
+/* trap_point_2d.c: a trapezoid point and, with Dalrymple BC, its
+ * companion (8.5) */
+int trap_point_2d(struct gen_state *g, double x, double z);
 
 /* fill_exclude_2d.c: 1 when the fluid candidate (x, z) is left out by the
  * last wavemaker (BEACH) or the trapezoids (8.3, 8.5) */

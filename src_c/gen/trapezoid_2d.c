@@ -7,8 +7,8 @@
  *              rounded to single;
  *   down-slope i = nint(x3/dx) .. nint(x4/dx), z = z_top + (x - x_e) s3,
  *              x_e = the last top x rounded to single.
- * Dalrymple: each point followed by (x + dx/2, z + dz/2); Monaghan: each
- * face an open polyline.  At most two trapezoids: the legacy corner table
+ * Dalrymple: each point followed by (x + dx/2, z + dz/2) (trap_point_2d);
+ * Monaghan: each face an open polyline (link_chain_2d).  At most two trapezoids: the legacy corner table
  * has two entries and its guard is ineffective (9 item 10), so a third is
  * refused.  Nothing goes to the obstacle file; the corners serve the fill
  * exclusion (fill_exclude_2d). */
@@ -79,9 +79,7 @@ int trapezoid_2d(struct gen_state *g, int n, int iline)
                 z = ztop;
             else
                 z = ztop + (x - xe) * s3;
-            GEN_TRY(add_particle(g, x, z));
-            if (g->IBC != 1)
-                GEN_TRY(add_particle(g, x + dx / 2.f, z + dz / 2.f));
+            GEN_TRY(trap_point_2d(g, x, z));
             if (face == 0)
                 ztop = (float)z;
             else if (face == 1)
@@ -97,6 +95,5 @@ int trapezoid_2d(struct gen_state *g, int n, int iline)
         g->trap[t][j] = c[j];
     g->trap_s1[t] = s1;
     g->trap_s3[t] = s3;
-    g->last_trap = 1;
     return MSPH_OK;
 }
