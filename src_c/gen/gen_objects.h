@@ -18,6 +18,15 @@ int gate_2d(struct gen_state *g, int n);
 /* wavemaker_2d.c: wavemaker n (4.3; 8.3) */
 int wavemaker_2d(struct gen_state *g, int n);
 
+/* paddle_file_2d.c: *x = the x of the first record of the motion file
+ * name (8.3; deck-format.md 4.3); line, it: the answer's line and item */
+int paddle_file_2d(struct gen_state *g, const char *name, int line,
+                   const char *it, float *x);
+
+/* deck_word.c: the first token of the next deck record, at most maxlen
+ * characters, into word (maxlen + 1 bytes) */
+int deck_word(struct gen_state *g, char *word, int maxlen, const char *item);
+
 /* paddle_x_2d.c: the x of wavemaker w at height z (8.3) */
 double paddle_x_2d(const struct gen_wm *w, double z);
 

@@ -1,8 +1,9 @@
 /* wavemaker_2d.c -- wavemaker n (spec deck-format.md 4.3;
  * moving-boundaries.md 8.3; particle-generation.md 4).  Answers: paddle
  * type (1 piston, 2 piston-flap, 3 prescribed motion), X_c; type 2:
- * paddle SWL and flap length; type 3: the motion file name (its first
- * record's x is the paddle x) and paddle SWL; then [Z1, Z2] (double),
+ * paddle SWL and flap length; type 3: the motion file name (deck_word;
+ * its first record's x is the paddle x: paddle_file_2d) and paddle SWL;
+ * then [Z1, Z2] (double),
  * twavemaker, Nfreq and per frequency the amplitude (type 1) or stroke,
  * period, phase and start time.  stroke = 2 A(Nfreq) (piston) or the last
  * typed stroke.
@@ -13,7 +14,6 @@
  *   -O2 generator: 0 for the first wavemaker of the run, the previous
  *   wavemaker's last X for a later one (8.3, 9 item 4; W2, G14);
  *   Monaghan: one point per row, no test, linked downward (W3). */
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -23,45 +23,6 @@
 #include "gen_msg.h"
 #include "gen_objects.h"
 #include "gen_particles.h"
-
-/* the first record's x of the motion file: the name as given, else
- * relative to the deck's folder */
-static int paddle_start(struct gen_state *g, const char *name, int line,
-                        const char *it, float *x)
-{
-    char path[4200];
-    char *text;
-    long size;
-    msph_error e2;
-    ld_reader r;
-    const char *sl = strrchr(g->deck, '/');
-    FILE *f = fopen(name, "r");
-
-    snprintf(path, sizeof path, "%s", name);
-    if (f == NULL && name[0] != '/' && sl != NULL) {
-        snprintf(path, sizeof path, "%.*s/%s", (int)(sl - g->deck), g->deck,
-                 name);
-        f = fopen(path, "r");
-    }
-    if (f == NULL)
-        return gen_fail(g, MSPH_EINPUT, line, it,
-                        "cannot open the motion file %s (%s)", name,
-                        strerror(errno));
-    fclose(f);
-    memset(&e2, 0, sizeof e2);
-    if (ld_load_file(path, &text, &size, &e2) != MSPH_OK)
-        return gen_fail(g, MSPH_EINPUT, line, it,
-                        "cannot read the motion file %s", path);
-    ld_init(&r, text, size, path);
-    if (ld_read(&r, "RR", "first record (time, x)", &e2) != MSPH_OK) {
-        free(text);
-        return gen_fail(g, MSPH_EINPUT, line, it,
-                        "motion file %s: no first record 'time x u'", path);
-    }
-    *x = r.vr[1];
-    free(text);
-    return MSPH_OK;
-}
 
 /* one real answer */
 static int ask_r(struct gen_state *g, const char *prompt, const char *it,
@@ -110,27 +71,11 @@ int wavemaker_2d(struct gen_state *g, int n)
                             "flap_length + paddle_SWL is 0 (the paddle "
                             "angle divides by it)");
     } else if (type == 3) {
-        const char *s;
-        int a, b;
         snprintf(it, sizeof it, "%s motion file name", pre);
         gen_log_a(g, " Name of the prescribed-motion file ?");
-        if (ld_next_record(rd) != 0)
-            return gen_fail(g, MSPH_EINPUT, rd->lineno, it,
-                            "end of the deck before this answer");
-        s = rd->line;
-        for (a = 0; a < rd->len && strchr(" \t\r,", s[a]) != NULL; a++)
-            ;
-        for (b = a; b < rd->len && strchr(" \t\r,", s[b]) == NULL; b++)
-            ;
-        if (b == a)
-            return gen_fail(g, MSPH_EINPUT, rd->lineno, it,
-                            "no file name on the line");
-        if (b - a > 40)
-            return gen_fail(g, MSPH_EINPUT, rd->lineno, it,
-                            "the file name is longer than 40 characters");
-        snprintf(wm.name, sizeof wm.name, "%.*s", b - a, s + a);
+        GEN_TRY(deck_word(g, wm.name, (int)sizeof wm.name - 1, it));
         gen_log_a(g, wm.name);
-        GEN_TRY(paddle_start(g, wm.name, rd->lineno, it, &wm.xstart));
+        GEN_TRY(paddle_file_2d(g, wm.name, rd->lineno, it, &wm.xstart));
         snprintf(it, sizeof it, "%s paddle_SWL", pre);
         GEN_TRY(ask_r(g, " Paddle still-water level ?", it, &wm.swl));
     }
