@@ -121,12 +121,9 @@ int beach_2d(struct gen_state *g)
                         "BEACH geometry (legacy stop)");
 
     /* C6 wavemaker announced, then the container */
-    it = "wavemaker will be added";
-    gen_log_a(g, " Will a wavemaker be added (1 = yes: no left wall) ?");
-    GEN_TRY(ld_read(rd, "I", it, e));
-    g->iopt_wavemaker = rd->vi[0];
-    gen_log_list(g, "i", g->iopt_wavemaker);
-    check_flag(g, g->iopt_wavemaker, rd->ln[0], it);
+    GEN_TRY(ask_flag(g, "wavemaker will be added",
+                     " Will a wavemaker be added (1 = yes: no left wall) ?",
+                     &g->iopt_wavemaker));
     snprintf(g->gen_item, sizeof g->gen_item, "domain size and particle spacing");
     g->gen_line = g->ln_dxdz;
     if (g->IBC == 1)
@@ -135,31 +132,31 @@ int beach_2d(struct gen_state *g)
         GEN_TRY(beach_dalrymple_2d(g));
 
     /* C7 obstacles, C8 wavemakers, C9 gates */
-    GEN_TRY(ask_object(g, "add obstacle", " Add an obstacle (1 = yes) ?",
-                       &g->iopt_obst, 1));
+    GEN_TRY(ask_flag(g, "add obstacle", " Add an obstacle (1 = yes) ?",
+                       &g->iopt_obst));
     for (n = 1; n == 1 || j == 1; n++) {
         if (n == 1 && g->iopt_obst != 1)
             break;
         GEN_TRY(obstacle_2d(g, n));
-        GEN_TRY(ask_object(g, "add another obstacle",
-                           " Add another obstacle (1 = yes) ?", &j, 1));
+        GEN_TRY(ask_flag(g, "add another obstacle",
+                           " Add another obstacle (1 = yes) ?", &j));
     }
     g->nbf = g->np;
     if (g->iopt_wavemaker == 1) {
         for (n = 1; n == 1 || j == 1; n++) {
             GEN_TRY(wavemaker_2d(g, n));
-            GEN_TRY(ask_object(g, "add another wavemaker",
-                               " Add another wavemaker (1 = yes) ?", &j, 1));
+            GEN_TRY(ask_flag(g, "add another wavemaker",
+                               " Add another wavemaker (1 = yes) ?", &j));
         }
     }
-    GEN_TRY(ask_object(g, "add gate", " Add a gate (1 = yes) ?",
-                       &g->iopt_gate, 1));
+    GEN_TRY(ask_flag(g, "add gate", " Add a gate (1 = yes) ?",
+                       &g->iopt_gate));
     for (n = 1; n == 1 || j == 1; n++) {
         if (n == 1 && g->iopt_gate != 1)
             break;
         GEN_TRY(gate_2d(g, n));
-        GEN_TRY(ask_object(g, "add another gate",
-                           " Add another gate (1 = yes) ?", &j, 1));
+        GEN_TRY(ask_flag(g, "add another gate",
+                           " Add another gate (1 = yes) ?", &j));
     }
 
     /* C10 wedge, C11 floating bodies (issue 13) */
@@ -175,7 +172,7 @@ int beach_2d(struct gen_state *g)
     check_flag(g, g->iopt_RaichlenWedge, rd->ln[0], it);
     g->nbfm = g->np;
     GEN_TRY(ask_object(g, "add floating body",
-                       " Add a floating body (1 = yes) ?", &g->iopt_FB, 0));
+                       " Add a floating body (1 = yes) ?", &g->iopt_FB));
     g->nb = g->np;
     gen_log_list(g, "cicici", " nbf = ", g->nbf, " nbfm = ", g->nbfm,
                  " nb = ", g->nb);
@@ -185,20 +182,12 @@ int beach_2d(struct gen_state *g)
      * pressures are always corrected with the last fill */
     g->i_initcond = 2;
     g->i_correct = 1;
-    it = "water in the flat region";
-    gen_log_a(g, " Add water in the flat region (1 = yes) ?");
-    GEN_TRY(ld_read(rd, "I", it, e));
-    j = rd->vi[0];
-    gen_log_list(g, "i", j);
-    check_flag(g, j, rd->ln[0], it);
+    GEN_TRY(ask_flag(g, "water in the flat region",
+                     " Add water in the flat region (1 = yes) ?", &j));
     if (j == 1)
         GEN_TRY(beach_fill(g, 0.f));
-    it = "water in the inclined region";
-    gen_log_a(g, " Add water in the inclined region (1 = yes) ?");
-    GEN_TRY(ld_read(rd, "I", it, e));
-    j = rd->vi[0];
-    gen_log_list(g, "i", j);
-    check_flag(g, j, rd->ln[0], it);
+    GEN_TRY(ask_flag(g, "water in the inclined region",
+                     " Add water in the inclined region (1 = yes) ?", &j));
     if (j == 1)
         GEN_TRY(beach_fill(g, g->tan_beta));
     it = "add solitary wave";

@@ -114,47 +114,47 @@ int box_2d(struct gen_state *g)
     GEN_TRY(boundary_cylinder_2d(g));
 
     /* B5 .. B9 objects (floating bodies: issue 13) */
-    GEN_TRY(ask_object(g, "add interior wall",
-                       " Add an interior wall (1 = yes) ?", &g->iopt_wall, 1));
+    GEN_TRY(ask_flag(g, "add interior wall",
+                       " Add an interior wall (1 = yes) ?", &g->iopt_wall));
     for (n = 1; n == 1 || j == 1; n++) {
         if (n == 1 && g->iopt_wall != 1)
             break;
         GEN_TRY(wall_2d(g, n));
-        GEN_TRY(ask_object(g, "add another wall",
-                           " Add another wall (1 = yes) ?", &j, 1));
+        GEN_TRY(ask_flag(g, "add another wall",
+                           " Add another wall (1 = yes) ?", &j));
     }
     g->nbf = g->np;
-    GEN_TRY(ask_object(g, "add obstacle", " Add an obstacle (1 = yes) ?",
-                       &g->iopt_obst, 1));
+    GEN_TRY(ask_flag(g, "add obstacle", " Add an obstacle (1 = yes) ?",
+                       &g->iopt_obst));
     for (n = 1; n == 1 || j == 1; n++) {
         if (n == 1 && g->iopt_obst != 1)
             break;
         GEN_TRY(obstacle_2d(g, n));
-        GEN_TRY(ask_object(g, "add another obstacle",
-                           " Add another obstacle (1 = yes) ?", &j, 1));
+        GEN_TRY(ask_flag(g, "add another obstacle",
+                           " Add another obstacle (1 = yes) ?", &j));
     }
     g->nbf = g->np;
-    GEN_TRY(ask_object(g, "add wavemaker", " Add a wavemaker (1 = yes) ?",
-                       &g->iopt_wavemaker, 1));
+    GEN_TRY(ask_flag(g, "add wavemaker", " Add a wavemaker (1 = yes) ?",
+                       &g->iopt_wavemaker));
     for (n = 1; n == 1 || j == 1; n++) {
         if (n == 1 && g->iopt_wavemaker != 1)
             break;
         GEN_TRY(wavemaker_2d(g, n));
-        GEN_TRY(ask_object(g, "add another wavemaker",
-                           " Add another wavemaker (1 = yes) ?", &j, 1));
+        GEN_TRY(ask_flag(g, "add another wavemaker",
+                           " Add another wavemaker (1 = yes) ?", &j));
     }
-    GEN_TRY(ask_object(g, "add gate", " Add a gate (1 = yes) ?",
-                       &g->iopt_gate, 1));
+    GEN_TRY(ask_flag(g, "add gate", " Add a gate (1 = yes) ?",
+                       &g->iopt_gate));
     for (n = 1; n == 1 || j == 1; n++) {
         if (n == 1 && g->iopt_gate != 1)
             break;
         GEN_TRY(gate_2d(g, n));
-        GEN_TRY(ask_object(g, "add another gate",
-                           " Add another gate (1 = yes) ?", &j, 1));
+        GEN_TRY(ask_flag(g, "add another gate",
+                           " Add another gate (1 = yes) ?", &j));
     }
     g->nbfm = g->np;
     GEN_TRY(ask_object(g, "add floating body",
-                       " Add a floating body (1 = yes) ?", &g->iopt_FB, 0));
+                       " Add a floating body (1 = yes) ?", &g->iopt_FB));
     g->nb = g->np;
     links_default_2d(g);
     g->iopt_RaichlenWedge = 0;

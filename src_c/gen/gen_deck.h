@@ -12,10 +12,13 @@ int getdata_gen(struct gen_state *g);
 /* box_2d.c: the BOX block B1 .. B10 */
 int box_2d(struct gen_state *g);
 
-/* ask_object.c: an "add an object?" question; answer 1 refused unless
- * allowed */
+/* ask_object.c: the "add a floating body?" question; answer 1 refused */
 int ask_object(struct gen_state *g, const char *item, const char *prompt,
-               int *iopt, int allowed);
+               int *iopt);
+
+/* ask_flag.c: a yes/no question (1 = yes, other answers no) */
+int ask_flag(struct gen_state *g, const char *item, const char *prompt,
+             int *iopt);
 
 /* check_flag.c: a yes/no answer other than 0 or 1 means "no" (a note) */
 void check_flag(struct gen_state *g, int iflag, int iline, const char *item);
