@@ -13,7 +13,6 @@
 #include "fortran_intrinsics.h"
 #include "gen_deck.h"
 #include "gen_msg.h"
-#include "gen_objects.h"
 #include "gen_particles.h"
 
 /* one fill region with the floor slope t (0 on the flat part) */
@@ -133,30 +132,30 @@ int beach_2d(struct gen_state *g)
 
     /* C7 obstacles, C8 wavemakers, C9 gates */
     GEN_TRY(ask_flag(g, "add obstacle", " Add an obstacle (1 = yes) ?",
-                       &g->iopt_obst));
+                     &g->iopt_obst));
     for (n = 1; n == 1 || j == 1; n++) {
         if (n == 1 && g->iopt_obst != 1)
             break;
         GEN_TRY(obstacle_2d(g, n));
         GEN_TRY(ask_flag(g, "add another obstacle",
-                           " Add another obstacle (1 = yes) ?", &j));
+                         " Add another obstacle (1 = yes) ?", &j));
     }
     g->nbf = g->np;
     if (g->iopt_wavemaker == 1) {
         for (n = 1; n == 1 || j == 1; n++) {
             GEN_TRY(wavemaker_2d(g, n));
             GEN_TRY(ask_flag(g, "add another wavemaker",
-                               " Add another wavemaker (1 = yes) ?", &j));
+                             " Add another wavemaker (1 = yes) ?", &j));
         }
     }
     GEN_TRY(ask_flag(g, "add gate", " Add a gate (1 = yes) ?",
-                       &g->iopt_gate));
+                     &g->iopt_gate));
     for (n = 1; n == 1 || j == 1; n++) {
         if (n == 1 && g->iopt_gate != 1)
             break;
         GEN_TRY(gate_2d(g, n));
         GEN_TRY(ask_flag(g, "add another gate",
-                           " Add another gate (1 = yes) ?", &j));
+                         " Add another gate (1 = yes) ?", &j));
     }
 
     /* C10 wedge, C11 floating bodies (issue 13) */

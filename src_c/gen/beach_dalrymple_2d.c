@@ -9,8 +9,8 @@
  * and below the inner height of column i.  (The Fortran makes the slope
  * only for beta > 0; the C makes it for beta = 0 too.) */
 #include "fortran_intrinsics.h"
+#include "gen_deck.h"
 #include "gen_msg.h"
-#include "gen_objects.h"
 #include "gen_particles.h"
 
 int beach_dalrymple_2d(struct gen_state *g)

@@ -7,8 +7,8 @@
  * (forward); the slope i = M1+1 .. N at ((i - M1 - 1) dx) tan(beta)
  * (forward). */
 #include "fortran_intrinsics.h"
+#include "gen_deck.h"
 #include "gen_msg.h"
-#include "gen_objects.h"
 #include "gen_particles.h"
 
 int beach_monaghan_2d(struct gen_state *g)

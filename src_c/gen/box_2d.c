@@ -11,7 +11,6 @@
 #include "gen_deck.h"
 #include "gen_msg.h"
 #include "gen_msph.h"
-#include "gen_objects.h"
 #include "gen_particles.h"
 
 int box_2d(struct gen_state *g)
@@ -115,42 +114,42 @@ int box_2d(struct gen_state *g)
 
     /* B5 .. B9 objects (floating bodies: issue 13) */
     GEN_TRY(ask_flag(g, "add interior wall",
-                       " Add an interior wall (1 = yes) ?", &g->iopt_wall));
+                     " Add an interior wall (1 = yes) ?", &g->iopt_wall));
     for (n = 1; n == 1 || j == 1; n++) {
         if (n == 1 && g->iopt_wall != 1)
             break;
         GEN_TRY(wall_2d(g, n));
         GEN_TRY(ask_flag(g, "add another wall",
-                           " Add another wall (1 = yes) ?", &j));
+                         " Add another wall (1 = yes) ?", &j));
     }
     g->nbf = g->np;
     GEN_TRY(ask_flag(g, "add obstacle", " Add an obstacle (1 = yes) ?",
-                       &g->iopt_obst));
+                     &g->iopt_obst));
     for (n = 1; n == 1 || j == 1; n++) {
         if (n == 1 && g->iopt_obst != 1)
             break;
         GEN_TRY(obstacle_2d(g, n));
         GEN_TRY(ask_flag(g, "add another obstacle",
-                           " Add another obstacle (1 = yes) ?", &j));
+                         " Add another obstacle (1 = yes) ?", &j));
     }
     g->nbf = g->np;
     GEN_TRY(ask_flag(g, "add wavemaker", " Add a wavemaker (1 = yes) ?",
-                       &g->iopt_wavemaker));
+                     &g->iopt_wavemaker));
     for (n = 1; n == 1 || j == 1; n++) {
         if (n == 1 && g->iopt_wavemaker != 1)
             break;
         GEN_TRY(wavemaker_2d(g, n));
         GEN_TRY(ask_flag(g, "add another wavemaker",
-                           " Add another wavemaker (1 = yes) ?", &j));
+                         " Add another wavemaker (1 = yes) ?", &j));
     }
     GEN_TRY(ask_flag(g, "add gate", " Add a gate (1 = yes) ?",
-                       &g->iopt_gate));
+                     &g->iopt_gate));
     for (n = 1; n == 1 || j == 1; n++) {
         if (n == 1 && g->iopt_gate != 1)
             break;
         GEN_TRY(gate_2d(g, n));
         GEN_TRY(ask_flag(g, "add another gate",
-                           " Add another gate (1 = yes) ?", &j));
+                         " Add another gate (1 = yes) ?", &j));
     }
     g->nbfm = g->np;
     GEN_TRY(ask_object(g, "add floating body",

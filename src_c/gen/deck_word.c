@@ -8,8 +8,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "gen_deck.h"
 #include "gen_msg.h"
-#include "gen_objects.h"
+#include "gen_particles.h"
 
 int deck_word(struct gen_state *g, char *word, int maxlen, const char *item)
 {

@@ -9,7 +9,8 @@
  *     0.75 dz above the first dz level above the top, or 0.75 dz above the
  *     up-slope face. */
 #include "fortran_intrinsics.h"
-#include "gen_objects.h"
+#include "gen_deck.h"
+#include "gen_particles.h"
 
 int fill_exclude_2d(const struct gen_state *g, double x, double z)
 {

@@ -22,7 +22,6 @@
 #include "fortran_intrinsics.h"
 #include "gen_deck.h"
 #include "gen_msg.h"
-#include "gen_objects.h"
 #include "gen_particles.h"
 
 int fill_part_2d(struct gen_state *g)

@@ -9,8 +9,8 @@
 #include <stdlib.h>
 
 #include "fortran_intrinsics.h"
+#include "gen_deck.h"
 #include "gen_msg.h"
-#include "gen_objects.h"
 #include "gen_particles.h"
 
 int gate_2d(struct gen_state *g, int n)

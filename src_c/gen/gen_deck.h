@@ -32,4 +32,42 @@ int fill_drop_2d(struct gen_state *g);
 /* fill_list_2d.c: particles typed one by one (initial fluid 1) */
 int fill_list_2d(struct gen_state *g);
 
+/* The objects and the BEACH block (spec deck-format.md 3.2, 4.1-4.4;
+ * moving-boundaries.md 8): each routine reads its answers and appends its
+ * particles; the data of the files gate, obstacle, wavemaker and fort.66
+ * are kept in the state (write_side_files). */
+
+/* wall_2d.c: interior wall n (BOX, 4.1; 8.1) */
+int wall_2d(struct gen_state *g, int n);
+
+/* gate_2d.c: gate n (4.4; 8.2) */
+int gate_2d(struct gen_state *g, int n);
+
+/* wavemaker_2d.c: wavemaker n (4.3; 8.3) */
+int wavemaker_2d(struct gen_state *g, int n);
+
+/* paddle_file_2d.c: *x = the x of the first record of the motion file
+ * name (8.3; deck-format.md 4.3); line, it: the answer's line and item */
+int paddle_file_2d(struct gen_state *g, const char *name, int line,
+                   const char *it, float *x);
+
+/* deck_word.c: the first token of the next deck record, at most maxlen
+ * characters, into word (maxlen + 1 bytes) */
+int deck_word(struct gen_state *g, char *word, int maxlen, const char *item);
+
+/* obstacle_2d.c: obstacle n (4.2): the shape, then rect_obstacle_2d or
+ * trapezoid_2d */
+int obstacle_2d(struct gen_state *g, int n);
+
+/* rect_obstacle_2d.c: obstacle n a rectangular block (8.4); iline = the
+ * line of the shape answer */
+int rect_obstacle_2d(struct gen_state *g, int n, int iline);
+
+/* trapezoid_2d.c: a trapezoid obstacle, corners asked here (8.5); iline =
+ * the line of the shape answer */
+int trapezoid_2d(struct gen_state *g, int n, int iline);
+
+/* beach_2d.c: the BEACH block C1 .. C14 (3.2) */
+int beach_2d(struct gen_state *g);
+
 #endif /* MSPH_GEN_DECK_H */

@@ -39,4 +39,31 @@ void hydrostatic_2d(const struct gen_state *g, double z, double Zs, float *rho,
 /* normals_2d.c: normals xnb, znb of the Monaghan boundary particles */
 int normals_2d(struct gen_state *g);
 
+/* The particles of the objects and of the BEACH container
+ * (moving-boundaries.md 8; particle-generation.md 3.2, 5) */
+
+/* paddle_x_2d.c: the x of wavemaker w at height z (8.3) */
+double paddle_x_2d(const struct gen_wm *w, double z);
+
+/* trap_point_2d.c: a trapezoid point and, with Dalrymple BC, its
+ * companion (8.5) */
+int trap_point_2d(struct gen_state *g, double x, double z);
+
+/* fill_exclude_2d.c: 1 when the fluid candidate (x, z) is left out by the
+ * last wavemaker (BEACH) or the trapezoids (8.3, 8.5) */
+int fill_exclude_2d(const struct gen_state *g, double x, double z);
+
+/* beach_dalrymple_2d.c, beach_monaghan_2d.c: the BEACH container (8.6)
+ * with Dalrymple and with Monaghan BC; nbf = np after it */
+int beach_dalrymple_2d(struct gen_state *g);
+int beach_monaghan_2d(struct gen_state *g);
+
+/* links_default_2d.c: the legacy default links at the ends of the fixed
+ * and of the moving boundary particles (walls, gates) */
+void links_default_2d(struct gen_state *g);
+
+/* link_chain_2d.c: Monaghan links of the open polyline ia..ie, idir = 1
+ * forward, -1 backward */
+void link_chain_2d(struct gen_state *g, int ia, int ie, int idir);
+
 #endif /* MSPH_GEN_PARTICLES_H */

@@ -7,7 +7,7 @@
 #include "gen_deck.h"
 #include "gen_msg.h"
 #include "gen_msph.h"
-#include "gen_objects.h"
+#include "gen_particles.h"
 
 int getdata_gen(struct gen_state *g)
 {

@@ -5,7 +5,8 @@
  * idir = -1 backward (previous = i+1, next = i-1; the first its own
  * next, the last its own previous).  An empty range (ie < ia) sets
  * nothing. */
-#include "gen_objects.h"
+#include "gen_deck.h"
+#include "gen_particles.h"
 
 void link_chain_2d(struct gen_state *g, int ia, int ie, int idir)
 {

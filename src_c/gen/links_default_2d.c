@@ -7,7 +7,8 @@
  * previous and particles nbf and nb their own next.  Explicit links never
  * point from these indices to i-1 / i+1 across a block end, so only
  * default links change. */
-#include "gen_objects.h"
+#include "gen_deck.h"
+#include "gen_particles.h"
 
 void links_default_2d(struct gen_state *g)
 {

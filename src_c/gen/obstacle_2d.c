@@ -6,8 +6,9 @@
 #include <stdio.h>
 
 #include "fortran_intrinsics.h"
+#include "gen_deck.h"
 #include "gen_msg.h"
-#include "gen_objects.h"
+#include "gen_particles.h"
 
 int obstacle_2d(struct gen_state *g, int n)
 {

@@ -10,8 +10,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "gen_deck.h"
 #include "gen_msg.h"
-#include "gen_objects.h"
+#include "gen_particles.h"
 
 int paddle_file_2d(struct gen_state *g, const char *name, int line,
                    const char *it, float *x)

@@ -3,7 +3,8 @@
  * of the motion file's first record, single); piston-flap
  * X_c + 0.5 (1 + (z - SWL_p)/(L_f + SWL_p)) stroke with the denominator a
  * single sum and the rest in double. */
-#include "gen_objects.h"
+#include "gen_deck.h"
+#include "gen_particles.h"
 
 double paddle_x_2d(const struct gen_wm *w, double z)
 {

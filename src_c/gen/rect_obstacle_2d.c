@@ -24,8 +24,8 @@
 
 #include "fortran_intrinsics.h"
 #include "fortran_math.h"
+#include "gen_deck.h"
 #include "gen_msg.h"
-#include "gen_objects.h"
 #include "gen_particles.h"
 
 /* the column values of column i */

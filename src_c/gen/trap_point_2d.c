@@ -1,8 +1,8 @@
 /* trap_point_2d.c -- one trapezoid face point (x, z) and, with Dalrymple
  * BC, its companion (x + dx/2, z + dz/2) (legacy_f/gen/trap_point_2D.f;
  * spec moving-boundaries.md 8.5). */
+#include "gen_deck.h"
 #include "gen_msg.h"
-#include "gen_objects.h"
 #include "gen_particles.h"
 
 int trap_point_2d(struct gen_state *g, double x, double z)

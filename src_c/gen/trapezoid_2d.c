@@ -16,8 +16,8 @@
 #include <stdio.h>
 
 #include "fortran_intrinsics.h"
+#include "gen_deck.h"
 #include "gen_msg.h"
-#include "gen_objects.h"
 #include "gen_particles.h"
 
 static const char *corner[4] = {"start", "start of the top", "end of the top",

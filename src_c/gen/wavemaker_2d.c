@@ -20,8 +20,8 @@
 #include <string.h>
 
 #include "fortran_intrinsics.h"
+#include "gen_deck.h"
 #include "gen_msg.h"
-#include "gen_objects.h"
 #include "gen_particles.h"
 
 /* one real answer */
