@@ -175,7 +175,6 @@ int beach_2d(struct gen_state *g)
     g->nb = g->np;
     gen_log_list(g, "cicici", " nbf = ", g->nbf, " nbfm = ", g->nbfm,
                  " nb = ", g->nb);
-    links_default_2d(g);
 
     /* C12 flat fill, C13 slope fill, C14 solitary wave; the boundary
      * pressures are always corrected with the last fill */

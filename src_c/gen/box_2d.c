@@ -155,7 +155,6 @@ int box_2d(struct gen_state *g)
     GEN_TRY(ask_object(g, "add floating body",
                        " Add a floating body (1 = yes) ?", &g->iopt_FB));
     g->nb = g->np;
-    links_default_2d(g);
     g->iopt_RaichlenWedge = 0;
     gen_log_list(g, "cicici", " nbf = ", g->nbf, " nbfm = ", g->nbfm,
                  " nb = ", g->nb);

@@ -6,7 +6,8 @@
  * here); the legacy defaults make particles 1 and nbf+1 their own
  * previous and particles nbf and nb their own next.  Explicit links never
  * point from these indices to i-1 / i+1 across a block end, so only
- * default links change. */
+ * default links change.  Called once the deck is read, with Monaghan BC,
+ * before the normals (sphysicsgen_2d, as SPHYSICSgen_2D). */
 #include "gen_deck.h"
 #include "gen_particles.h"
 
