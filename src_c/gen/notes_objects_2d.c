@@ -7,7 +7,7 @@
  * before the files are written (twin of legacy_f/gen/notes_objects_2D.f).
  */
 #include "gen_msg.h"
-#include "gen_objects.h"
+#include "gen_particles.h"
 
 void notes_objects_2d(struct gen_state *g)
 {

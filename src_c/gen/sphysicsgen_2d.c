@@ -11,7 +11,6 @@
 #include "gen_checks.h"
 #include "gen_deck.h"
 #include "gen_msg.h"
-#include "gen_objects.h"
 #include "gen_particles.h"
 #include "gen_state.h"
 #include "gen_write.h"
@@ -24,6 +23,8 @@ static int gen_all(struct gen_state *g)
     timestep_checks_2d(g);
     GEN_TRY(check_position_2d(g));
     notes_objects_2d(g);
+    if (g->IBC == 1)
+        links_default_2d(g);
     if (g->IBC == 1)
         GEN_TRY(normals_2d(g));
 
