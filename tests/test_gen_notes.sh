@@ -3,7 +3,10 @@
 # boundary family that the generated files contain (spec
 # moving-boundaries.md 9 items 2, 3, 12; legacy_f/gen/notes_objects_2D.f
 # and its C twin): each deck gets exactly the notes its objects call for,
-# the same from SPHYSICSgen_2D and msph gen.
+# the same from SPHYSICSgen_2D and msph gen.  And the one behaviour of
+# the family that is refused rather than noted (item 1, NaN paddle
+# positions): a piston with several frequencies and t_w(1) >= 0 stops both
+# generators at the deck line of t_w(1), before any file; t_w(1) < 0 runs.
 set -u
 . "$(dirname "$0")/tools/common.sh"
 R=$REF/generator
@@ -40,5 +43,30 @@ if [ -f "$R/G12_box_two_walls_two_gates_obstacle/deck.txt" ]; then
   else
     fail "gen_notes G12 with Monaghan boundaries: no item-12 note ($(grep -c note: "$w/G12m/f/log") / $(grep -c note: "$w/G12m/c/log") notes; $(tail -1 "$w/G12m/f/log"))"
   fi
+fi
+# item 1: the W2 deck with two frequencies
+W2=$REF/W2_beach_piston_obstacle_dalrymple_double/deck.txt
+if [ -f "$W2" ]; then
+  for tw in 0 -0.01; do
+    awk -v tw="$tw" 'NR==35 {sub(/^[^ \t]*/, "2")} NR==39 {print tw "\t\ttwinitial"; print "0.01\t\tAmplitude 2"; print "0.5\t\tPeriod 2"; print "0\t\tPhase 2"; print "0.05\t\ttwinitial 2"; next} {print}' "$W2" > "$w/mf$tw.txt"
+    mkdir -p "$w/mf$tw/f" "$w/mf$tw/c"
+    (cd "$w/mf$tw/f" && "$BIN/SPHYSICSgen_2D" < ../../mf$tw.txt > log 2> err); rf=$?
+    (cd "$w/mf$tw/c" && "$BIN/msph" gen ../../mf$tw.txt > log 2> err); rc=$?
+    nf=$(ls "$w/mf$tw/f" | grep -vc -e '^log$' -e '^err$'); nc=$(ls "$w/mf$tw/c" | grep -vc -e '^log$' -e '^err$')
+    if [ "$tw" = 0 ]; then
+      if [ $rf = 1 ] && [ $rc = 1 ] && [ "$nf" = 0 ] && [ "$nc" = 0 ] &&
+         grep -q 'line 39: .*several frequencies.*9 item 1' "$w/mf$tw/f/err" && grep -q 'line 39: .*several frequencies.*9 item 1' "$w/mf$tw/c/err"; then
+        pass "gen_notes item 1: a two-frequency piston with t_w(1) = 0 is refused by both at deck line 39, no file written"
+      else
+        fail "gen_notes item 1: t_w(1) = 0: status $rf/$rc, files $nf/$nc: $(cat "$w/mf$tw/f/err" "$w/mf$tw/c/err" | head -2 | tr '\n' ' ')"
+      fi
+    else
+      if [ $rf = 0 ] && [ $rc = 0 ] && cmp -s "$w/mf$tw/f/wavemaker" "$w/mf$tw/c/wavemaker" && cmp -s "$w/mf$tw/f/IPART" "$w/mf$tw/c/IPART"; then
+        pass "gen_notes item 1: with t_w(1) < 0 both generate, the same IPART and wavemaker"
+      else
+        fail "gen_notes item 1: t_w(1) < 0: status $rf/$rc or files differ"
+      fi
+    fi
+  done
 fi
 exit $FAILED

@@ -14,7 +14,7 @@ c     ------------------------------------------------------------------
       character*64 it
       double precision Z1, Z2, zz, paddle_x_2D
       external paddle_x_2D
-      integer itype, n, k, ia, iw, lnf
+      integer itype, n, k, ia, iw, lnf, lt1
       real v
 
       if (nwm .ge. maxwm) call gen_fail(dk_lineno, 'add wavemaker',
@@ -124,7 +124,18 @@ c     ------------------------------------------------------------------
          call deck_read('R', trim(it))
          wm_t0(n, iw) = dk_vr(1)
          write(6,*) wm_t0(n, iw)
+         if (n .eq. 1) lt1 = dk_ln(1)
       end do
+c     the first wavemaker, the only one that moves (moving-boundaries.md
+c     9 items 1, 2): a piston with several frequencies starts its index
+c     at T(0) = 0 and gives NaN positions unless t_w(1) < 0
+      if (iw .eq. 1 .and. itype .eq. 1 .and. wm_nf(iw) .gt. 1 .and.
+     &     .not. (wm_t0(1, iw) .lt. 0.)) call gen_fail(lt1,
+     &     'start time t_w(1)', trim(fmt_real(wm_t0(1, iw)))//
+     &     ': a piston with several frequencies needs a first start'//
+     &     ' time below 0 (the legacy solver gives NaN paddle'//
+     &     ' positions otherwise, spec moving-boundaries.md 9'//
+     &     ' item 1)')
       wm_xs(iw) = wm_str(iw)/2.
 
       gen_item = 'wavemaker'

@@ -40,7 +40,8 @@ int wavemaker_2d(struct gen_state *g, int n)
     ld_reader *rd = &g->rd;
     char it[128], pre[48];
     double Z1, Z2, dx = g->dx, dz = g->dz, X = 0.0;
-    int k, ia, ie, j, line, type, nf;
+    int k, ia, ie, j, line, type, nf, lt1 = 0;
+    char it0[96];
     struct gen_wm *w, wm;
 
     memset(&wm, 0, sizeof wm);
@@ -139,7 +140,20 @@ int wavemaker_2d(struct gen_state *g, int n)
         GEN_TRY(ask_r(g, " Phase ?", it, &w->ph[j]));
         snprintf(it, sizeof it, "%s start time %s", pre, fmt_int(j + 1).s);
         GEN_TRY(ask_r(g, " Start time twinitial ?", it, &w->tw[j]));
+        if (j == 0)
+            lt1 = rd->ln[0];
     }
+    /* the first wavemaker, the only one that moves (moving-boundaries.md
+     * 9 items 1, 2): a piston with several frequencies starts its index
+     * at T(0) = 0 and gives NaN positions unless t_w(1) < 0 */
+    snprintf(it0, sizeof it0, "%s start time 1", pre);
+    if (g->nwm == 1 && type == 1 && nf > 1 && !(w->tw[0] < 0.0f))
+        return gen_fail(g, MSPH_EINPUT, lt1, it0,
+                        "%s: a piston with several frequencies needs a "
+                        "first start time below 0 (the legacy solver gives "
+                        "NaN paddle positions otherwise, spec "
+                        "moving-boundaries.md 9 item 1)",
+                        fmt_real(w->tw[0]).s);
 
     /* the particles */
     snprintf(g->gen_item, sizeof g->gen_item, "%s", pre);
