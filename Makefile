@@ -11,6 +11,7 @@
 #   make hybrid PORTED="a b"   legacy_f with those modules from src_c
 #   make bench           legacy_f against msph on the default dam break
 #   make test-sanitize   the C tests under AddressSanitizer + UBSan
+#   make test-long       the long checks: the full Case1 through legacy_f and msph
 #   make validate        the Micro-SPH validation cases -> build/validation/summary.tsv
 #
 SHELL    := /bin/bash
@@ -19,7 +20,7 @@ BIN      := $(BUILD)/bin
 include config.mk
 
 .PHONY: all deps run test check unit-tests reference clean legacy_f list-modules hybrid \
-        hybrid-objects bindings bench test-sanitize validate
+        hybrid-objects bindings bench test-sanitize test-long validate
 .SECONDARY: $(BUILD)/legacy_f/xz4/precision_kind.2D $(BUILD)/legacy_f/xz8/precision_kind.2D
 .SECONDEXPANSION:
 # The dependency installer (tests/ensure_deps.sh) is a target of its own:
@@ -263,6 +264,11 @@ bench: all
 
 test-sanitize: $(DEPS)
 	@tests/tools/sanitize.sh
+
+# the checks too long for make test: the full SPHysics Case1 (18327 steps)
+# through legacy_f and msph (tests/long/)
+test-long: all
+	@tests/long/sphysics_ref_long.sh
 
 clean:
 	rm -rf $(BUILD)
