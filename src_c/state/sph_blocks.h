@@ -66,4 +66,12 @@ struct sph_objects_r { /* COMMON /objects_r/ (gate, wavemaker) */
     SPH_OBJECTS_R(SPH_MEMBER)
 };
 
+struct sph_bodies_i { /* COMMON /bodies_i/ (floating bodies, wedge) */
+    SPH_BODIES_I(SPH_MEMBER)
+};
+
+struct sph_bodies_r { /* COMMON /bodies_r/ (floating bodies, wedge) */
+    SPH_BODIES_R(SPH_MEMBER)
+};
+
 #endif /* MSPH_SPH_BLOCKS_H */

@@ -38,7 +38,9 @@
     P(nregion_max, NREGION_MAX, 32,     "Micro-SPH phase regions")           \
     P(nphase_max,  NPHASE_MAX,  8,      "Micro-SPH phases")               \
     P(nfreq_max,   NFREQ_MAX,   21,     "paddle frequencies: Nfreq < NFREQ_MAX") \
-    P(nprescr_max, NPRESCR_MAX, 20001,  "records of a prescribed paddle motion")
+    P(nprescr_max, NPRESCR_MAX, 20001,  "records of a prescribed paddle motion") \
+    P(nfb_max,     NFB_MAX,     21,     "floating bodies") \
+    P(nwedge_max,  NWEDGE_MAX,  1000,   "samples of the wedge motion file")
 /* clang-format on */
 #define SPH_PARAM_ENUM(f, c, v, meaning) c = v,
 enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
@@ -76,6 +78,13 @@ enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
 /* PRESCR: per record of the prescribed paddle motion, 0..nprescr_max */
 #define SPH_RANGE_PRESCR   "0:nprescr_max"
 #define SPH_DIM_PRESCR     [NPRESCR_MAX + 1]
+/* FB: per floating body, 0..nfb_max (0 unused, except nb_FB(0) = nbfm) */
+#define SPH_RANGE_FB       "0:nfb_max"
+#define SPH_DIM_FB         [NFB_MAX + 1]
+#define SPH_FIRST_FB       [0]
+/* WEDGE: per sample of the wedge motion, 0..nwedge_max */
+#define SPH_RANGE_WEDGE    "0:nwedge_max"
+#define SPH_DIM_WEDGE      [NWEDGE_MAX + 1]
 /* PAR: per particle */
 #define SPH_RANGE_PAR      "0:npar"
 #define SPH_DIM_PAR        [NPAR + 1]
@@ -133,7 +142,11 @@ enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
     S(dumps,   du, SPH_DUMPS)                \
     S(objects_i, bi, SPH_OBJECTS_I)          \
     S(objects_r, br, SPH_OBJECTS_R)          \
-    A(objects_nb,  SPH_OBJECTS_NB)
+    A(objects_nb,  SPH_OBJECTS_NB)           \
+    S(bodies_i,  fi, SPH_BODIES_I)           \
+    S(bodies_r,  fr, SPH_BODIES_R)           \
+    A(bodies_xz,   SPH_BODIES_XZ)            \
+    A(bodies_nb,   SPH_BODIES_NB)
 
 /* ---- run parameters read from INDAT (spec deck-format.md 6) ---- */
 #define SPH_INDAT_I(X) \
@@ -451,7 +464,49 @@ enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
     X(float, u_prescr,       PRESCR, "prescribed motion: paddle velocity of record j", "m/s")
 
 #define SPH_OBJECTS_NB(X) \
-    X(float, x_ini, NB, "IPART x of boundary particle i, rounded to single (paddle offsets)", "m")
+    X(float, x_ini, NB, "IPART x of boundary particle i, rounded to single (paddle offsets, wedge start)", "m") \
+    X(float, z_ini, NB, "IPART z of boundary particle i, rounded to single (wedge start)", "m")
+
+/* ---- floating bodies and the sliding wedge (floating-bodies.md 1, 4, 5, 9) ---- */
+#define SPH_BODIES_I(X) \
+    X(int, iopt_FloatingBodies, SCALAR, "1: floating bodies (Floating_Bodies.txt line 1)", "-") \
+    X(int, num_FB,              SCALAR, "number of floating bodies read", "-") \
+    X(int, nb_FB,               FB,     "last particle of body k; nb_FB(0) = nbfm", "-") \
+    X(int, n_fric,              FB,     "friction contacts of body k in the current force evaluation (4.4)", "-") \
+    X(int, iopt_RaichlenWedge,  SCALAR, "1: the sliding wedge moves (Tsunami_Landslide.txt line 1)", "-") \
+    X(int, n_wedge,             SCALAR, "samples of Benchmark_4_run30.txt", "-")
+
+#define SPH_BODIES_R(X) \
+    X(float, FB_M,      FB,     "mass of body k (per unit depth)", "kg/m") \
+    X(float, FB_I,      FB,     "moment of inertia of body k about its centre (per unit depth)", "kg m") \
+    X(float, FB_Xdim,   FB,     "x size of body k (file item 4)", "m") \
+    X(float, FB_Zdim,   FB,     "z size of body k (file item 4)", "m") \
+    X(float, FB_rho,    FB,     "density of body k (file item 5)", "kg/m^3") \
+    X(float, FB_sw,     FB,     "specific weight of body k (file item 6)", "-") \
+    X(float, FB_mu,     FB,     "friction coefficient of body k (file item 7)", "-") \
+    X(float, FB_U,      FB,     "centre velocity x of body k", "m/s") \
+    X(float, FB_W,      FB,     "centre velocity z of body k", "m/s") \
+    X(float, FB_Omega,  FB,     "angular rate of body k, clockwise (5)", "1/s") \
+    X(float, FB_XnF,    FB,     "non-friction force per contact X_nF of body k (5 step 7)", "N/m") \
+    X(float, FB_ZnF,    FB,     "non-friction force per contact Z_nF of body k (5 step 7)", "N/m") \
+    X(float, FB_Fx,     FB,     "force sum x of body k in the current force evaluation", "N/m") \
+    X(float, FB_Fz,     FB,     "force sum z of body k in the current force evaluation", "N/m") \
+    X(float, FB_Xfric,  FB,     "friction sum x of body k in the current force evaluation", "N/m") \
+    X(float, FB_Zfric,  FB,     "friction sum z of body k in the current force evaluation", "N/m") \
+    X(float, upar_max,  SCALAR, "sliding-speed threshold u_par,max = c0 1e-4 (4.4)", "m/s") \
+    X(float, oupar_max, SCALAR, "1/u_par,max", "s/m") \
+    X(float, tan_slope, SCALAR, "wedge: tan of the slope (Tsunami_Landslide.txt line 2)", "-") \
+    X(float, t_wedge,   WEDGE,  "wedge motion: time of sample k", "s") \
+    X(float, d_wedge,   WEDGE,  "wedge motion: displacement of sample k (file cm x 0.01)", "m")
+
+#define SPH_BODIES_XZ(X) \
+    X(xz_t, FB_Xc, FB, "centre x of body k", "m") \
+    X(xz_t, FB_Zc, FB, "centre z of body k", "m") \
+    X(xz_t, FB_xi, NB, "offset x of body particle i from its body's centre", "m") \
+    X(xz_t, FB_zi, NB, "offset z of body particle i from its body's centre", "m")
+
+#define SPH_BODIES_NB(X) \
+    X(int, ibody, NB, "body number of boundary particle i (0: not a body particle)", "-")
 /* clang-format on */
 
 /* The declarations the lists make (used by the headers named above):

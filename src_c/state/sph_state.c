@@ -15,6 +15,7 @@
 #define COUNT_PAR(n1, b1) (n1)
 #define COUNT_PAR6(n1, b1) (6 * (n1))
 #define COUNT_NB(n1, b1) (b1)
+#define COUNT_FB(n1, b1) (NFB_MAX + 1)
 #define COUNT_CELL(n1, b1) 0
 #define COUNT_CELL2(n1, b1) 0
 #define COUNT_LINK(n1, b1) 0
