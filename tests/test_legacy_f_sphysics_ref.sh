@@ -11,6 +11,6 @@ if [ ! -d "$REF" ]; then skip "sphysics-ref: $REF not found"; exit 0; fi
 # test-long (tests/long/sphysics_ref_long.sh), not of make test.
 long=$(cat "$REPO/tests/long/long_refs.txt" | grep -v '^#')
 for l in $long; do skip "$l: a long check, run by make test-long"; done
-ls -d "$REF"/*/ "$REF"/generator/*/ | sed 's:/$::' | grep -v -e '/generator$' -e '/examples$' |
+ls -d "$REF"/*/ "$REF"/*/*_variant/ "$REF"/generator/*/ | sed 's:/$::' | grep -v -e '/generator$' -e '/examples$' |
   grep -v -x -F "$(for l in $long; do echo "$REF/$l"; done)" |
   xargs -P 2 -n 1 "$REPO/tests/tools/check_ref_folder.sh"

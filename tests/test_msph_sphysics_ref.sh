@@ -13,6 +13,6 @@ export GEN="$BIN/msph gen" GEN_TAKES_PATH=1 SOLVE="$BIN/msph solve --quiet" LABE
 # test-long (tests/long/sphysics_ref_long.sh), not of make test.
 long=$(cat "$REPO/tests/long/long_refs.txt" | grep -v '^#')
 for l in $long; do skip "$l: a long check, run by make test-long"; done
-ls -d "$REF"/*/ "$REF"/generator/*/ | sed 's:/$::' | grep -v -e '/generator$' -e '/examples$' |
+ls -d "$REF"/*/ "$REF"/*/*_variant/ "$REF"/generator/*/ | sed 's:/$::' | grep -v -e '/generator$' -e '/examples$' |
   grep -v -x -F "$(for l in $long; do echo "$REF/$l"; done)" |
   xargs -P 2 -n 1 "$REPO/tests/tools/check_ref_folder.sh"

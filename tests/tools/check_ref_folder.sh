@@ -11,27 +11,40 @@ set -u
 . "$(dirname "$0")/common.sh"
 GEN=${GEN:-$BIN/SPHYSICSgen_2D}
 SOLVE=${SOLVE:-$BIN/SPHYSICS_2D}
-r=$1; label=${LABEL_PREFIX:-}${2:-$(basename "$r")}
+r=$1
+# the folder's name below the reference root: W5_.../restart_variant for a
+# variant kept inside a reference folder
+rel=${r%/}; rel=${rel#"$REF"/}; rel=${rel##*/sphysics-ref/}; rel=${rel#generator/}
+label=${LABEL_PREFIX:-}${2:-$rel}
 w=$(tmpdir); trap 'rm -rf "$w"' EXIT
 deckdir=$r
-# a restart folder (V3_restart) holds no generator files: take them from the
-# sibling folder with the same deck
-if [ ! -f "$r/IPART" ]; then
+# a variant without a deck of its own (W5/restart_variant) runs its
+# parent's deck
+deck=$r/deck.txt
+[ -f "$deck" ] || deck=$(dirname "$r")/deck.txt
+# a restart folder holds no generator files (V3_restart: take them from
+# the sibling folder with the same deck), or a restart variant holds the
+# restart INDAT (W5/restart_variant: take them from the parent)
+if [ ! -f "$r/deck.txt" ] && [ -f "$(dirname "$r")/IPART" ]; then
+  deckdir=$(dirname "$r")
+elif [ ! -f "$r/IPART" ]; then
   for d in "$(dirname "$r")"/*/; do
-    if [ -f "$d/IPART" ] && cmp -s "$d/deck.txt" "$r/deck.txt"; then deckdir=${d%/}; break; fi
+    if [ -f "$d/IPART" ] && cmp -s "$d/deck.txt" "$deck"; then deckdir=${d%/}; break; fi
   done
 fi
 # input files the deck names (the prescribed paddle motion file, W4): a file
 # of REFDIR whose name is the first word of a deck line is copied in first
 inputs=""
-for t in $(awk '{print $1}' "$r/deck.txt" | tr -d '\r' | sort -u); do
+# and the sliding wedge's motion table, which the solver reads under a
+# fixed name (W7; spec floating-bodies.md 9)
+for t in $(awk '{print $1}' "$deck" | tr -d '\r' | sort -u) Benchmark_4_run30.txt; do
   case $t in */*|.*) continue ;; esac
   [ -f "$r/$t" ] && [ "$t" != deck.txt ] && { cp "$r/$t" "$w/$t"; chmod u+w "$w/$t"; inputs="$inputs $t"; }
 done
-if ! (cd "$w" && run_gen "$r/deck.txt" > gen.log 2>&1); then
+if ! (cd "$w" && run_gen "$deck" > gen.log 2>&1); then
   # an option that is not supported yet (tests/tools/pending_refs.tsv): the
   # generator must stop cleanly, naming the deck line, and write nothing
-  pend=$(awk -F'\t' -v f="$(basename "$r")" '$1 == f {print "issue " $2 ": " $3}' "$REPO/tests/tools/pending_refs.tsv")
+  pend=$(awk -F'\t' -v f="$rel" '$1 == f {print "issue " $2 ": " $3}' "$REPO/tests/tools/pending_refs.tsv")
   msg=$(grep -v '^[[:space:]]*$' "$w/gen.log" | grep -m1 -E 'line [0-9]+:' || tail -1 "$w/gen.log")
   left=$(cd "$w" && ls | grep -v '^gen\.log$' | grep -vxF -e gen.log $(for t in $inputs; do printf -- '-e %s ' "$t"; done))
   if [ -z "$pend" ]; then fail "$label: generator failed: $(tail -1 "$w/gen.log")"
@@ -46,7 +59,7 @@ genfiles=$GEN_FILES
 [ $solver_ref = 1 ] && genfiles=${GEN_FILES/RESTART/}
 bad=$(cmp_files "$deckdir" "$w" $genfiles)
 # the XZ precision answer (last deck question) must reach the solver
-want=$(grep -v '^[[:space:]]*$' "$r/deck.txt" | tail -1 | awk '{print ($1 == 2) ? 8 : 4}')
+want=$(grep -v '^[[:space:]]*$' "$deck" | tail -1 | awk '{print ($1 == 2) ? 8 : 4}')
 got=$(awk 'NR==1 {print $1}' "$w/precision_kind.2D" 2>/dev/null)
 [ "$got" = "$want" ] || bad="$bad precision_kind.2D(kind=$got, deck says $want)"
 if [ -n "$bad" ]; then fail "$label: generator files differ:$bad"; exit 0; fi
@@ -66,7 +79,7 @@ if ! (cd "$w" && $SOLVE > solve.log 2>&1); then
   # a folder whose generator part is supported but whose solver part is
   # not yet (pending_refs.tsv): the solver must stop cleanly, naming the
   # file and the reason, before writing any solver file
-  pend=$(awk -F'\t' -v f="$(basename "$r")" '$1 == f {print "issue " $2 ": " $3}' "$REPO/tests/tools/pending_refs.tsv")
+  pend=$(awk -F'\t' -v f="$rel" '$1 == f {print "issue " $2 ": " $3}' "$REPO/tests/tools/pending_refs.tsv")
   msg=$(grep -m1 -E ': .*line [0-9]+|not supported' "$w/solve.log" || tail -1 "$w/solve.log")
   wrote=$(cd "$w" && ls PART_* EPART DT ENERGY 2>/dev/null)
   if [ -z "$pend" ]; then fail "$label: solver failed: $(tail -1 "$w/solve.log")"

@@ -2,7 +2,7 @@
 REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 BIN=${MSPH_BIN:-$REPO/build/bin}   # MSPH_BIN: test other builds (make test-sanitize)
 REF=${SPHYSICS_REF:-$REPO/../shared/sphysics-ref}
-GEN_FILES="INDAT IPART matlabin gate obstacle wavemaker fort.66 Floating_Bodies.txt Tsunami_Landslide.txt NORMALS.init RESTART"
+GEN_FILES="INDAT IPART matlabin gate obstacle wavemaker fort.66 Floating_Bodies.txt Tsunami_Landslide.txt Benchmark_4_initialPositions.dat NORMALS.init RESTART"
 SOLVER_FILES_GLOB="PART_* DETPART_* VORT_* EPART DT ENERGY RESTART Floating_Bodies.RESTART MovingBodyHistory.out"
 tmpdir() { mktemp -d "${TMPDIR:-/tmp}/msph-test.XXXXXX"; }
 pass() { echo "PASS $*"; }
