@@ -496,6 +496,7 @@ enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
     X(float, upar_max,  SCALAR, "sliding-speed threshold u_par,max = c0 1e-4 (4.4)", "m/s") \
     X(float, oupar_max, SCALAR, "1/u_par,max", "s/m") \
     X(float, tan_slope, SCALAR, "wedge: tan of the slope (Tsunami_Landslide.txt line 2)", "-") \
+    X(float, ht_FB,     SCALAR, "half step h_t of the rigid-body update: dt/2 at the entry of a PC or symplectic step, 0 under Verlet (never set; 5, 8)", "s") \
     X(float, t_wedge,   WEDGE,  "wedge motion: time of sample k", "s") \
     X(float, d_wedge,   WEDGE,  "wedge motion: displacement of sample k (file cm x 0.01)", "m")
 
