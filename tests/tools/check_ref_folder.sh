@@ -41,6 +41,21 @@ for t in $(awk '{print $1}' "$deck" | tr -d '\r' | sort -u) Benchmark_4_run30.tx
   case $t in */*|.*) continue ;; esac
   [ -f "$r/$t" ] && [ "$t" != deck.txt ] && { cp "$r/$t" "$w/$t"; chmod u+w "$w/$t"; inputs="$inputs $t"; }
 done
+# a folder where the real generator stops (G21, G22: no INDAT, its gen.out
+# kept): ours must refuse, naming the deck line, and write no file
+if [ ! -f "$deckdir/INDAT" ] && [ -f "$r/gen.out" ]; then
+  if (cd "$w" && run_gen "$deck" > gen.log 2>&1); then
+    fail "$label: the legacy generator stops here ($(grep -v '^[[:space:]]*$' "$r/gen.out" | tail -1 | sed 's/^ *//')), ours went on"
+    exit 0
+  fi
+  msg=$(grep -m1 -E 'line [0-9]+:' "$w/gen.log" || tail -1 "$w/gen.log")
+  left=$(cd "$w" && ls | grep -vxF gen.log $(for t in $inputs; do printf -- '-e %s ' "$t"; done))
+  if ! grep -qE 'line [0-9]+:' <<< "$msg"; then fail "$label: refused without naming the deck line: $msg"
+  elif grep -q 'not supported' <<< "$msg"; then fail "$label: refused an option as unsupported before the legacy's stop: $msg"
+  elif [ -n "$left" ]; then fail "$label: refused but wrote: $(echo $left)"
+  else pass "$label: the legacy generator stops here, refused cleanly: ${msg#*deck.txt }"; fi
+  exit 0
+fi
 if ! (cd "$w" && run_gen "$deck" > gen.log 2>&1); then
   # an option that is not supported yet (tests/tools/pending_refs.tsv): the
   # generator must stop cleanly, naming the deck line, and write nothing
