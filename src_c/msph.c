@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "atomic_file.h"
 #include "list_directed.h"
 #include "msph_error.h"
 #include "msph_gen.h"
@@ -99,6 +100,90 @@ static int make_folder(const char *path, msph_error *e)
     return MSPH_OK;
 }
 
+/* copies deckdir/name into the run folder (the current folder) unless
+ * the two are the same folder or the run folder has it already; a name
+ * the deck's folder does not hold is left for the solver to report */
+static int copy_input(const char *deckdir, const char *name, msph_error *e)
+{
+    char src[4096], cwd[4096];
+    if (getcwd(cwd, sizeof cwd) != NULL && strcmp(cwd, deckdir) == 0)
+        return MSPH_OK;
+    if (access(name, F_OK) == 0)
+        return MSPH_OK;
+    snprintf(src, sizeof src, "%s/%s", deckdir, name);
+    FILE *in = fopen(src, "rb");
+    if (in == NULL)
+        return MSPH_OK;
+    atomic_file out;
+    if (atomic_open(&out, name, e) != MSPH_OK) {
+        fclose(in);
+        return e->status;
+    }
+    char buf[65536];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof buf, in)) > 0)
+        fwrite(buf, 1, n, out.fp);
+    int bad = ferror(in);
+    fclose(in);
+    if (bad) {
+        atomic_close(&out, e);
+        remove(name);
+        return msph_error_set(e, MSPH_EIO, src, 0, NULL, "cannot read it");
+    }
+    return atomic_close(&out, e);
+}
+
+/* the i-th non-blank line's first word of a generated file, or "" */
+static void file_word(const char *file, int i, char *word, size_t n)
+{
+    char line[1024];
+    word[0] = '\0';
+    FILE *f = fopen(file, "r");
+    if (f == NULL)
+        return;
+    int k = 0;
+    while (fgets(line, sizeof line, f) != NULL) {
+        char w[1024];
+        if (sscanf(line, "%1023s", w) != 1)
+            continue;
+        if (++k == i) {
+            snprintf(word, n, "%s", w);
+            break;
+        }
+    }
+    fclose(f);
+}
+
+/* the solver's input files that the generator does not write and that a
+ * user keeps beside the deck: the sliding wedge's motion table (fixed
+ * name, spec floating-bodies.md 9) and a prescribed paddle motion (the
+ * file the deck names, wavemaker line 11; moving-boundaries.md 2); copied
+ * from the deck's folder into the run folder (the current folder) */
+static int copy_run_inputs(const char *absdeck, msph_error *e)
+{
+    char deckdir[4096], word[1024];
+    snprintf(deckdir, sizeof deckdir, "%s", absdeck);
+    char *slash = strrchr(deckdir, '/');
+    if (slash == NULL)
+        return MSPH_OK;
+    *slash = '\0';
+    file_word("Tsunami_Landslide.txt", 1, word, sizeof word);
+    if (strcmp(word, "1") == 0 &&
+        copy_input(deckdir, "Benchmark_4_run30.txt", e) != MSPH_OK)
+        return e->status;
+    file_word("wavemaker", 1, word, sizeof word);
+    if (strcmp(word, "1") == 0) {
+        file_word("wavemaker", 2, word, sizeof word);
+        if (strcmp(word, "3") == 0) {
+            file_word("wavemaker", 11, word, sizeof word);
+            if (word[0] != '\0' && strchr(word, '/') == NULL &&
+                copy_input(deckdir, word, e) != MSPH_OK)
+                return e->status;
+        }
+    }
+    return MSPH_OK;
+}
+
 /* msph run DECK [-o FOLDER]: gen and solve in FOLDER (default out/<deck>) */
 static int run_deck(const char *deck, const char *folder, int quiet,
                     msph_error *e)
@@ -126,6 +211,8 @@ static int run_deck(const char *deck, const char *folder, int quiet,
     if (chdir(folder) != 0)
         return msph_error_set(e, MSPH_EIO, folder, 0, NULL,
                               "cannot enter the folder: %s", strerror(errno));
+    if (copy_run_inputs(absdeck, e) != MSPH_OK)
+        return e->status;
     st = solve_here(quiet, e);
     if (st == MSPH_OK && !quiet)
         printf("msph: outputs of %s are in %s\n", deck, folder);
