@@ -39,6 +39,7 @@ run_ref_folder() {
     [ -e "$r/$f" ] && cp "$r/$f" "$d/"
   done
   pf=$(awk 'NR == 11 {print $1}' "$r/wavemaker"); [ -n "$pf" ] && [ -e "$r/$pf" ] && cp "$r/$pf" "$d/"
+  [ -e "$r/Benchmark_4_run30.txt" ] && cp "$r/Benchmark_4_run30.txt" "$d/"
   chmod -R u+w "$d"
   k=$(grep -v '^[[:space:]]*$' "$r/deck.txt" | tail -1 | awk '{print ($1 == 2) ? 8 : 4}')
   echo "           $k   XZ kind of the solver positions: 4 single, 8 double (deck answer 1 / 2)" > "$d/precision_kind.2D"
@@ -58,7 +59,7 @@ declare -A MAP=(
   [read_normals_2d]="s04" [updatenormals_2d]="s04 s08"
   [celij_bc_dalrymple_2d]="s01 s05" [self_bc_dalrymple_2d]="s01 s05"
   [periodicitycorrection_2d]="s05" [ac_periodic_2d]="s05" [check_limits_wrap_2d]="s05"
-  [read_restart_2d]="s07 s11" [poute_2d]="s06 s07 s10" [sphysics_2d]="s06 s07" [getdata_2d]="s04 s07 s11 W3"
+  [read_restart_2d]="s07 s11" [poute_2d]="s06 s07 s10 s13" [sphysics_2d]="s06 s07" [getdata_2d]="s04 s07 s11 W3"
   [correct_2d]="s03 s04 s10"
   [color_index]="s10 s11" [read_microsph_2d]="s10 s11" [check_dt_microsph_2d]="s10 s11"
   [color_function]="s10 s11" [color_cal_celij]="s10 s11" [color_cal_selfij]="s10 s11"
@@ -68,9 +69,13 @@ declare -A MAP=(
   [coh_cal_selfij]="s10 s11" [adhesion_kernel]="s10 s11" [pair_viscosity_2d]="s10 s11"
   [poute_microsph_2d]="s10 s11"
   [forces_2d]="s04 s05 s10" [cell_pairs_2d]="s04 s05 s10" [celij_2d]="s04 s05 s10"
-  [self_2d]="s04 s05 s10" [variable_time_step_2d]="s04 s05 s10"
-  [movingobjects_2d]="W1 W3" [movinggate_2d]="W1" [movingpaddle_2d]="W2 W3 W4"
-  [read_objects_2d]="s04 W4"
+  [self_2d]="s04 s05 s10 s13" [variable_time_step_2d]="s04 s05 s10 W5 W6"
+  [movingobjects_2d]="W1 W3 W5 W7" [movinggate_2d]="W1" [movingpaddle_2d]="W2 W3 W4"
+  [read_objects_2d]="s04 W4 W7"
+  [read_bodies_2d]="s12 s13 W6" [read_wedge_2d]="s14 W7" [movingwedge_2d]="s14 W7"
+  [celij_bc_dalrymple_floatingbodies_2d]="s12 W5" [self_bc_dalrymple_floatingbodies_2d]="s12 W5"
+  [celij_bc_monaghan_floatingbodies_2d]="s13 W6" [self_bc_monaghan_floatingbodies_2d]="s13 W6"
+  [monaghanbc_floatingbodies_2d]="s13 W6" [rigid_body_motion_2d]="s12 s13 W5 W6"
 )
 
 # check_hybrid NAME "MODULES" "DECKS": build, run each deck, compare
