@@ -1,12 +1,20 @@
 c     ac_2D -- one force evaluation: prepares p/rho**2 and zeroes the
 c     accumulators, visits every neighbour pair (cell_pairs_2D) and
 c     stores the rates.  The cell lists must have been built
-c     (divide_2D).  Spec algorithm.md 5.3, 5.6, 17.4, 17.10 (first
+c     (divide_2D).  Spec floating-bodies.md 1; algorithm.md 5.3, 5.6, 17.4, 17.10 (first
 c     paragraph).
       subroutine ac_2D
       include 'common.2D'
-      integer i
+      integer i, k
 
+c     floating-body force and friction sums (floating-bodies.md 1)
+      do k = 1, num_FB
+         FB_Fx(k) = 0.
+         FB_Fz(k) = 0.
+         FB_Xfric(k) = 0.
+         FB_Zfric(k) = 0.
+         n_fric(k) = 0
+      enddo
       do i = nbfm + 1, nb
          call ac_prepare_2D(i)
       enddo

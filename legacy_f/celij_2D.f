@@ -1,12 +1,22 @@
 c     celij_2D -- one neighbour-cell visit (j1, j2), dispatched on what
 c     the pair loop computes (iwhat, see cell_pairs_2D) and, for the
-c     force evaluation, on the boundary treatment IBC.  The legacy
-c     build linked one celij_BC_* file instead (spec deck-format.md 7).
+c     force evaluation, on the boundary treatment IBC and on floating
+c     bodies (the FloatingBodies variants).  The legacy build linked
+c     one celij_BC_* file instead (spec deck-format.md 7;
+c     floating-bodies.md 3).
       subroutine celij_2D(iwhat, j1, j2, kind_p1, ini_kind_p2, lx2)
       include 'common.2D'
       integer iwhat, j1, j2, kind_p1, ini_kind_p2, lx2
 
-      if (iwhat .eq. 1) then
+      if (iwhat .eq. 1 .and. num_FB .gt. 0) then
+         if (IBC .eq. 1) then
+            call celij_BC_Monaghan_FloatingBodies_2D(j1, j2, kind_p1,
+     &           ini_kind_p2, lx2)
+         else
+            call celij_BC_Dalrymple_FloatingBodies_2D(j1, j2, kind_p1,
+     &           ini_kind_p2, lx2)
+         endif
+      else if (iwhat .eq. 1) then
          if (IBC .eq. 1) then
             call celij_BC_Monaghan_2D(j1, j2, kind_p1, ini_kind_p2,
      &           lx2)

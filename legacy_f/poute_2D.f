@@ -4,11 +4,13 @@ c     7E16.8 of x, z, u, w, rho, p, m; appends the DT line (DT is
 c     created by SPHYSICS_2D); rewrites Floating_Bodies.RESTART; with
 c     i_vort = 1 writes VORT_<ngrab> for PART snapshots; with Micro-SPH
 c     options the side file of poute_microsph_2D.
-c     Spec file-formats.md 3.1-3.3, 3.6.
+c     Floating_Bodies.RESTART holds the flag, nbfm and the bodies'
+c     current state (centres in the XZ kind).
+c     Spec file-formats.md 3.1-3.3, 3.6; floating-bodies.md 7.
       subroutine poute_2D(ikind)
       include 'common.2D'
       integer ikind
-      integer i, iu
+      integer i, iu, k
       character*40 fname
 
       if (ikind .eq. 1) then
@@ -47,8 +49,20 @@ c     Spec file-formats.md 3.1-3.3, 3.6.
       if (i_microsph .eq. 1) call poute_microsph_2D(ikind)
 
       open(iu, file = 'Floating_Bodies.RESTART', status = 'replace')
-      write(iu, *) 0
-      write(iu, *) 0
+      write(iu, *) iopt_FloatingBodies
+      write(iu, *) nbfm
+      do k = 1, num_FB
+         write(iu, *) k
+         write(iu, *) FB_M(k)
+         write(iu, *) FB_I(k)
+         write(iu, *) FB_Xdim(k), FB_Zdim(k)
+         write(iu, *) FB_rho(k)
+         write(iu, *) FB_sw(k)
+         write(iu, *) FB_mu(k)
+         write(iu, *) FB_Xc(k), FB_Zc(k)
+         write(iu, *) FB_U(k), FB_W(k), FB_Omega(k)
+         write(iu, *) nb_FB(k)
+      enddo
       close(iu)
 
       write(6, *) 'In poute_2D, itime = ', itime

@@ -2,12 +2,14 @@ c     read_objects_2D -- reads the moving-object files gate, wavemaker
 c     (and a prescribed paddle's motion file), Tsunami_Landslide.txt
 c     and Floating_Bodies.txt (all four must exist).  Only the first
 c     gate and the first wavemaker are described (anything after the
-c     first gate block is ignored).  Sliding wedges and floating bodies
-c     are outside legacy_f's scope: a flag of 1 stops the run.  A
+c     first gate block is ignored).  A wedge flag of 1 reads the wedge
+c     (read_wedge_2D), a floating-body flag of 1 the bodies
+c     (read_bodies_2D); x_ini, z_ini keep the IPART positions.  A
 c     multi-frequency piston whose first start time is not negative is
 c     refused (the legacy gives NaN paddle positions).  Prints a note:
 c     line for the legacy behaviours that it reproduces.
-c     Spec moving-boundaries.md 2, 3, 9; file-formats.md 2.4-2.7.
+c     Spec moving-boundaries.md 2, 3, 9; floating-bodies.md 1, 9;
+c     file-formats.md 2.4-2.7.
       subroutine read_objects_2D
       include 'common.2D'
       character*24 files(4)
@@ -157,21 +159,36 @@ c     ---- the prescribed motion (2) ----
      &                 ' (moving-boundaries.md 9 item 5)'
                endif
             endif
-         else if (iflg .eq. 1) then
-            call error_2D(files(k), nl, 'object flag',
-     &        '1: sliding wedges and floating bodies are not'//
-     &        ' supported by legacy_f')
+         else if (k .eq. 3) then
+c     ---- the sliding wedge (floating-bodies.md 9): read_wedge_2D ----
+            iopt_RaichlenWedge = iflg
+         else
+c     ---- floating bodies (floating-bodies.md 1): read_bodies_2D ----
+            iopt_FloatingBodies = iflg
          endif
          close(15)
       enddo
 
       do i = 1, nb
          x_ini(i) = xp(i)
+         z_ini(i) = zp(i)
       enddo
+      n_wedge = 0
+      num_FB = 0
+      if (iopt_RaichlenWedge .eq. 1) call read_wedge_2D
+      if (iopt_FloatingBodies .eq. 1) then
+         call read_bodies_2D
+      else
+         iopt_FloatingBodies = 0
+      endif
 c     moving-boundary particles that neither the gate nor the paddle
-c     moves (a second gate or wavemaker)
+c     moves (a second gate or wavemaker; the wedge moves them all,
+c     the bodies their own)
       nmove = 0
-      do i = nbf + 1, nb
+      n = nb
+      if (num_FB .gt. 0) n = nbfm
+      if (iopt_RaichlenWedge .eq. 1) n = nbf
+      do i = nbf + 1, n
          if ((i .lt. ngate_ini .or. i .gt. ngate_end) .and.
      &       (i .lt. nwavemaker_ini .or. i .gt. nwavemaker_end))
      &        nmove = nmove + 1

@@ -1,10 +1,18 @@
 c     self_2D -- one same-cell visit of cell j1, dispatched like
-c     celij_2D.
+c     celij_2D (floating bodies: the FloatingBodies variants).
       subroutine self_2D(iwhat, j1, kind_p1, ini_kind_p2)
       include 'common.2D'
       integer iwhat, j1, kind_p1, ini_kind_p2
 
-      if (iwhat .eq. 1) then
+      if (iwhat .eq. 1 .and. num_FB .gt. 0) then
+         if (IBC .eq. 1) then
+            call self_BC_Monaghan_FloatingBodies_2D(j1, kind_p1,
+     &           ini_kind_p2)
+         else
+            call self_BC_Dalrymple_FloatingBodies_2D(j1, kind_p1,
+     &           ini_kind_p2)
+         endif
+      else if (iwhat .eq. 1) then
          if (IBC .eq. 1) then
             call self_BC_Monaghan_2D(j1, kind_p1, ini_kind_p2)
          else

@@ -3,13 +3,16 @@ c     (explicit mid-point rule, kept in the form 2*(y + dt/2 f) - y),
 c     including the periodic density update of the dynamic boundary
 c     particles with its clip at rho0.  With variable dt, dt leaves the
 c     routine as the size of the next step.
-c     Spec algorithm.md 7.1, 9.1, 17.12.
+c     ht_FB = dt/2 of the step entry is the floating bodies' half step
+c     (movingObjects_2D after the predictor and at the end).
+c     Spec algorithm.md 7.1, 9.1, 17.12; floating-bodies.md 5, 6.
       subroutine step_predictor_corrector_2D
       include 'common.2D'
       integer i
       real dt_2, dt_p, dt_c
 
       dt_2 = 0.5*dt
+      ht_FB = 0.5*dt
       dt_p = 0.
 c     ---- predictor: rates at the start-of-step state ----
       call forces_2D

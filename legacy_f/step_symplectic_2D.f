@@ -4,13 +4,18 @@ c     then the density update rho_o (2 - eps dt)/(2 + eps dt), the
 c     velocity update and a position update without the XSPH term.
 c     With variable dt the second time-step evaluation comes last, with
 c     the sound speeds of the final state.
-c     Spec algorithm.md 9.3, 17.13 (symplectic).
+c     ht_FB = dt/2 of the step entry is the floating bodies' half step
+c     (movingObjects_2D after the half step and before the closing
+c     time step).
+c     Spec algorithm.md 9.3, 17.13 (symplectic); floating-bodies.md 5,
+c     6.
       subroutine step_symplectic_2D
       include 'common.2D'
       integer i
       real dt_2, dt_p, dt_c, eps_s
 
       dt_2 = 0.5*dt
+      ht_FB = 0.5*dt
       dt_p = 0.
       call forces_2D
       if (ivar_dt .eq. 1) then

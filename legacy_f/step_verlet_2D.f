@@ -2,7 +2,9 @@ c     step_verlet_2D -- one Verlet step (leapfrog over two steps, with
 c     an Euler "mixing" step every ndt_VerletPerform steps).  With
 c     variable dt this step already uses the new dt.  Boundary
 c     densities (dynamic boundaries) are updated every step, unclipped.
-c     Spec algorithm.md 9.2, 17.13 (Verlet).
+c     ht_FB is never set here (0): floating bodies stay frozen, their
+c     particle velocities reset by the update of movingObjects_2D.
+c     Spec algorithm.md 9.2, 17.13 (Verlet); floating-bodies.md 8.
       subroutine step_verlet_2D
       include 'common.2D'
       integer i, mixing

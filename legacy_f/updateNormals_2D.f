@@ -1,8 +1,10 @@
 c     updateNormals_2D -- normal, tangent and the spacings to the two
 c     linked neighbours of repulsive boundary particles n1..n2, from
 c     their positions (a link to the particle itself is replaced by
-c     the mirror image of the other neighbour).  Spec algorithm.md 7.2,
-c     particle-generation.md 3.2.
+c     the mirror image of the other neighbour).  All in single, the
+c     positions rounded to single first also in double-XZ builds.
+c     Spec algorithm.md 7.2, particle-generation.md 3.2,
+c     floating-bodies.md 5 step 13.
       subroutine updateNormals_2D(n1, n2)
       include 'common.2D'
       integer n1, n2
@@ -12,10 +14,10 @@ c     particle-generation.md 3.2.
       do ib = n1, n2
          ip = iBP_prev(ib)
          iq = iBP_next(ib)
-         dxf = xp(iq) - xp(ib)
-         dzf = zp(iq) - zp(ib)
-         dxb = xp(ib) - xp(ip)
-         dzb = zp(ib) - zp(ip)
+         dxf = real(xp(iq)) - real(xp(ib))
+         dzf = real(zp(iq)) - real(zp(ib))
+         dxb = real(xp(ib)) - real(xp(ip))
+         dzb = real(zp(ib)) - real(zp(ip))
          if (iq .eq. ib) then
             dxf = dxb
             dzf = dzb

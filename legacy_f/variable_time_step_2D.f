@@ -3,11 +3,13 @@ c     evaluation: dt1 from the largest SPH acceleration (found without
 c     gravity, gravity then added), dt2 from the largest sound speed
 c     and the viscous monitor visc_dt; dtnew = CFL*min(dt1, dt2), with
 c     Micro-SPH options also below the capillary and viscous limits.
-c     Spec algorithm.md 10, 17.11; microsph.md 4.
+c     With floating bodies their particles join both maxima.
+c     Spec algorithm.md 10, 17.11; microsph.md 4;
+c     floating-bodies.md 2.
       subroutine variable_time_step_2D
       include 'common.2D'
       integer i, i_max, i1
-      real fa, fa_max, cs_max, y, s
+      real fa, fa_max, cs_max, y, s, vb
 
       fa_max = -1000.
       cs_max = -1000.
@@ -25,6 +27,20 @@ c     Spec algorithm.md 10, 17.11; microsph.md 4.
          endif
          if (cs(i) .ge. cs_max) cs_max = cs(i)
       enddo
+      if (num_FB .gt. 0) then
+c        floating-body particles: a is their pair sum (a force)
+         do i = nbfm + 1, nb
+            fa = sqrt(ax(i)*ax(i) + az(i)*az(i))/pm(i)
+            if (fa .ge. fa_max) then
+               i_max  = i
+               fa_max = fa
+            endif
+            if (cs(i) .ge. cs_max) cs_max = cs(i)
+            vb = sqrt(up(i)*up(i) + wp(i)*wp(i))
+            if (vb .ge. cs_max) cs_max = vb
+         enddo
+         if (.not. (fa_max .gt. 0.)) i_max = 0
+      endif
 
       if (i_microsph .eq. 1) then
 c        Micro-SPH: the body force enters like gravity (microsph.md 4)
