@@ -2,7 +2,8 @@ c     dump_state_2D -- debugging aid: if step itime is listed in
 c     MSPH_DUMP_STEPS, writes the particle state to
 c     dump_step<itime><suffix>.txt, suffix '' (iwhich 0), '_prefilter'
 c     (1) or '_postfilter' (2): index, x, z, u, w, rho, p and, for
-c     fluid particles, the first-stage ax, az, drho/dt.
+c     fluid and floating-body particles, the first-stage ax, az,
+c     drho/dt.
       subroutine dump_state_2D(iwhich)
       include 'common.2D'
       integer iwhich
@@ -28,7 +29,7 @@ c     fluid particles, the first-stage ax, az, drho/dt.
          else
             write(24, 100, advance = 'no') i, xp(i), zp(i)
          endif
-         if (i .le. nb) then
+         if (i .le. nb .and. (num_FB .eq. 0 .or. i .le. nbfm)) then
             write(24, 102) up(i), wp(i), rhop(i), p(i)
          else
             write(24, 102) up(i), wp(i), rhop(i), p(i), ax_dump(i),
