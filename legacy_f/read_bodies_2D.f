@@ -148,9 +148,10 @@ c     ---- legacy behaviours reproduced (10) ----
       do k = 1, num_FB
          if (FB_Omega(k) .ne. 0.) rx = 1.
       enddo
-      if (rx .ne. 0.) write(6, '(a)') 'note: floating bodies: the'//
-     &     ' solver applies Omega clockwise, the generator'//
-     &     ' anticlockwise (floating-bodies.md 1, 5, 10 item 2)'
+      if (rx .ne. 0. .and. .not. restart) write(6, '(a)')
+     &     'note: floating bodies: the solver applies Omega'//
+     &     ' clockwise, the generator anticlockwise'//
+     &     ' (floating-bodies.md 1, 5, 10 item 2)'
       if (IBC .eq. 2) then
          write(6, '(a)') 'note: floating bodies: the body force'//
      &        ' mixes pressure forces and per-unit-mass viscous terms'//

@@ -55,8 +55,10 @@ case_ ipart_blank      $S 'IPART line 7: field 7 \(m\): blank' 'IPART line 7: fi
 case_ ipart_zero_rho   $S 'IPART line 9: field 5 \(rho\): density must be positive' 'IPART line 9: field 5 \(rho\): density must be positive' 'sed -i "9s/^\(.\{64\}\).\{16\}/\1  0.00000000E+00/" IPART'
 case_ gate_missing     $S 'gate: cannot open' 'gate: cannot open' 'rm gate'
 case_ gate_truncated   $S 'gate line 2: first gate particle: missing' 'gate line 2: first gate particle: end of input' 'echo "           1" > gate'
-case_ floating_body    $S 'Floating_Bodies.txt line 1: object flag: 1: sliding wedges and floating bodies are not' 'Floating_Bodies.txt line 1: object flag: 1: sliding wedges and floating bodies are not' 'echo "           1" > Floating_Bodies.txt'
-case_ wedge            $S 'Tsunami_Landslide.txt line 1: object flag: 1: sliding wedges and floating bodies are not' 'Tsunami_Landslide.txt line 1: object flag: 1: sliding wedges and floating bodies are not' 'echo "           1" > Tsunami_Landslide.txt'
+# a floating-body flag of 1 with nothing after it, a wedge flag of 1
+# without tan(slope) (issue 13: both are read now)
+case_ floating_body    $S 'Floating_Bodies.txt line 2: nbfm: missing' 'Floating_Bodies.txt line 2: ' 'echo "           1" > Floating_Bodies.txt'
+case_ wedge            $S 'Tsunami_Landslide.txt line 2: tan\(slope\): missing' 'Tsunami_Landslide.txt line 2: ' 'echo "           1" > Tsunami_Landslide.txt'
 case_ restart_missing  $S 'RESTART: cannot open' 'RESTART: cannot open' 'sed -i "37s/.*/           1/" INDAT; rm -f RESTART'
 case_ restart_garbage  $S 'RESTART line 1: itime, time, ngrab, dt: not in the layout' 'RESTART line 1: itime, time, ngrab, dt: not in the layout' 'sed -i "37s/.*/           1/" INDAT; echo "hello restart" > RESTART'
 case_ restart_no_part  $S 'PART_0007: particles: cannot open' 'PART_0007: particles: cannot open' 'sed -i "37s/.*/           1/" INDAT; printf "%8d%16.8E%8d%16.8E\n" 100 0.05 7 1e-4 > RESTART'
