@@ -8,8 +8,8 @@
 # (V1) prints none of them.  2. Refusals before any output file: a wedge
 # run without Benchmark_4_run30.txt (the file is named and not created),
 # 22 bodies, a body numbered out of order.  3. Verlet with bodies
-# (floating-bodies.md 8): the body particles never move (x, z of every
-# PART and EPART equal IPART's), the centre stays in
+# (floating-bodies.md 8): the body particles never move (x, z, u, w of
+# every PART and EPART equal IPART's), the centre stays in
 # Floating_Bodies.RESTART, and the note: line of item 8 is printed.
 set -u
 . "$(dirname "$0")/tools/common.sh"
@@ -86,6 +86,21 @@ if [ -d "$r7" ]; then
   refused "wedge without its motion table" "$d" 'Benchmark_4_run30.txt: cannot open'
   [ -e "$d/Benchmark_4_run30.txt" ] && fail "wedge without its motion table: Benchmark_4_run30.txt was created" ||
     pass "wedge without its motion table: Benchmark_4_run30.txt not created"
+  # a table that ends at t = 0.01 in a run to 0.03: the wedge stops
+  # where the table ends but keeps its last velocities (10 item 9)
+  d=$w/shortwedge; base "$d" "$r7"; printf '3\n0.000 0.000\n0.005 0.005\n0.010 0.020\n' > "$d/Benchmark_4_run30.txt"
+  sed -i '31s/.*/  3.00000012E-02/' "$d/INDAT"
+  if (cd "$d" && "$S" > solve.log 2>&1); then
+    wx() { sed -n 441,520p "$d/$1" | cut -c1-${2:-64}; }
+    moved=$(cmp -s <(wx IPART 32) <(wx EPART 32) || echo yes)
+    still=$(cmp -s <(wx PART_0002) <(wx EPART) && echo yes)
+    nzero=$(sed -n 441,520p "$d/EPART" | awk '$3 == 0 || $3 == "-0.00000000E+00" {n++} END {print n+0}')
+    [ "$moved" = yes ] && [ "$still" = yes ] && [ "$nzero" = 0 ] &&
+      pass "wedge after its table: moved, then still from PART_0002 to EPART with its last u (80 particles)" ||
+      fail "wedge after its table: moved '$moved', still '$still', particles with u = 0: $nzero"
+  else
+    fail "wedge after its table: solver failed: $(tail -1 "$d/solve.log")"
+  fi
   d=$w/bigwedge; base "$d" "$r7"; { echo 1001; seq 1 1001 | awk '{print $1*0.001, $1*0.01}'; } > "$d/Benchmark_4_run30.txt"
   refused "wedge table of 1001 samples" "$d" 'Benchmark_4_run30.txt line 1: number of samples: must lie in 1..1000'
 fi
@@ -111,9 +126,9 @@ if [ -d "$r5" ]; then
       fail "Verlet with bodies: no note: line of item 8"
     nb_=$(cd "$d" && ls PART_* EPART | wc -l); moved=""
     for f in $(cd "$d" && ls PART_* EPART); do
-      cmp -s <(sed -n 344,389p "$d/IPART" | cut -c1-32) <(sed -n 344,389p "$d/$f" | cut -c1-32) || moved="$moved $f"
+      cmp -s <(sed -n 344,389p "$d/IPART" | cut -c1-64) <(sed -n 344,389p "$d/$f" | cut -c1-64) || moved="$moved $f"
     done
-    [ "$nb_" -ge 3 ] && [ -z "$moved" ] && pass "Verlet with bodies: body particle x, z of $nb_ snapshots equal IPART" ||
+    [ "$nb_" -ge 3 ] && [ -z "$moved" ] && pass "Verlet with bodies: body particle x, z, u, w of $nb_ snapshots equal IPART" ||
       fail "Verlet with bodies: body particles moved in$moved ($nb_ snapshots)"
     [ "$(sed -n 10p "$d/Floating_Bodies.RESTART")" = "  0.762000024      0.483999997    " ] &&
       pass "Verlet with bodies: the centre in Floating_Bodies.RESTART stays at its initial value" ||
