@@ -1,24 +1,39 @@
 /* ask_object.c -- the "add a floating body?" question of the BOX and
- * BEACH blocks (legacy_f/gen/ask_object.f; spec deck-format.md 3.1 B9,
- * 3.2 C11, 4.6).  Floating bodies are outside the scope (issue 13): the
- * answer 1 is refused; any other answer means "no", as in the legacy
- * (check_flag).  The questions of the objects generated (walls,
- * obstacles, wavemakers, gates) are ask_flag's. */
+ * BEACH blocks and the body loop it opens (legacy_f/gen/ask_object.f;
+ * spec deck-format.md 3.1 B9, 3.2 C11, 4.6): while the answer is 1, one
+ * floating-body sub-block (floating_body_2d), then "another floating
+ * body?".  Any answer other than 1 means "no", as in the legacy
+ * (check_flag).  The legacy stops at a 41st body (deck-format.md 4.6, 8):
+ * refused at the "another" answer that asks for it. */
 #include "gen_deck.h"
 #include "gen_msg.h"
 
 int ask_object(struct gen_state *g, const char *item, const char *prompt,
                int *iopt)
 {
+    int j, n;
     gen_log_a(g, prompt);
     GEN_TRY(ld_read(&g->rd, "I", item, g->err));
     *iopt = g->rd.vi[0];
     gen_log_list(g, "i", *iopt);
-    if (*iopt == 1)
-        return gen_fail(g, MSPH_ESCOPE, g->rd.ln[0], item,
-                        "answer 1 is not supported by legacy_f (no "
-                        "interior walls, obstacles, wavemakers, gates or "
-                        "floating bodies); answer 0");
     check_flag(g, *iopt, g->rd.ln[0], item);
+    if (*iopt != 1)
+        return MSPH_OK;
+    gen_log_list(g, "ci", " nbfm ", g->nbfm);
+    for (n = 1;; n++) {
+        GEN_TRY(floating_body_2d(g, n));
+        GEN_TRY(ask_flag(g, "add another floating body",
+                         " Add another floating body (1 = yes) ?", &j));
+        if (j != 1)
+            break;
+        if (n + 1 > GEN_NBODY_MAX)
+            return gen_fail(g, MSPH_EINPUT, g->rd.ln[0],
+                            "add another floating body",
+                            "a floating body %s: the legacy generator "
+                            "stops at more than %s bodies (spec "
+                            "deck-format.md 4.6, 8); the solver takes at "
+                            "most 21",
+                            fmt_int(n + 1).s, fmt_int(GEN_NBODY_MAX).s);
+    }
     return MSPH_OK;
 }

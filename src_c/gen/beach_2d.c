@@ -3,7 +3,8 @@
  * spacing, flat length vlx1, slope angle, periodicity (x or z refused by
  * the legacy), "will a wavemaker be added?" (1 = no left wall), the
  * container, the obstacles, the wavemakers (only when announced), the
- * gates, then the sliding wedge and floating bodies (issue 13: refused),
+ * gates, then the sliding wedge (wedge_2d) and the floating bodies
+ * (ask_object),
  * the flat-region fill (beta = 0), the slope fill (beta = slope) and the
  * solitary wave (refused: the legacy places it under the bed, 4.9, 9 item
  * 9).  Boundary pressures are always corrected, with the last fill. */
@@ -158,17 +159,20 @@ int beach_2d(struct gen_state *g)
                          " Add another gate (1 = yes) ?", &j));
     }
 
-    /* C10 wedge, C11 floating bodies (issue 13) */
+    /* C10 wedge (4.5), C11 floating bodies (4.6) */
     it = "add sliding wedge";
     gen_log_a(g, " Add a sliding wedge (1 = yes) ?");
     GEN_TRY(ld_read(rd, "I", it, e));
     g->iopt_RaichlenWedge = rd->vi[0];
     gen_log_list(g, "i", g->iopt_RaichlenWedge);
-    if (g->iopt_RaichlenWedge == 1)
-        return gen_fail(g, MSPH_ESCOPE, rd->ln[0], it,
-                        "answer 1 is not supported by legacy_f (no "
-                        "sliding wedge); answer 0");
     check_flag(g, g->iopt_RaichlenWedge, rd->ln[0], it);
+    if (g->iopt_RaichlenWedge == 1 && g->iopt_wavemaker == 1)
+        return gen_fail(g, MSPH_EINPUT, rd->ln[0], it,
+                        "a sliding wedge together with a wavemaker is a "
+                        "legacy stop (spec deck-format.md 3.2 C10, 8); "
+                        "answer 0 or drop the wavemaker");
+    if (g->iopt_RaichlenWedge == 1)
+        GEN_TRY(wedge_2d(g));
     g->nbfm = g->np;
     GEN_TRY(ask_object(g, "add floating body",
                        " Add a floating body (1 = yes) ?", &g->iopt_FB));

@@ -5,8 +5,9 @@
  * recalculated box of the LAST fill region (inclusive double
  * comparisons) gets the hydrostatic density below that region's Z2.  Then
  * p = B*((rho/rho0)**gamma - 1) and, with dr = dx*dz rounded to single,
- * m = 0.5*rho*dr (Dalrymple) or rho*dr (Monaghan), all single.  Velocities
- * are 0, but u = U on the Micro-SPH ceiling (ms_ic1..ms_ic2,
+ * m = 0.5*rho*dr (Dalrymple, up to nbfm) or rho*dr (Monaghan, and the
+ * Dalrymple floating-body particles), all single.  Velocities are 0
+ * (floating-body particles keep theirs), but u = U on the Micro-SPH ceiling (ms_ic1..ms_ic2,
  * docs/microsph.md). */
 #include <math.h>
 
@@ -22,8 +23,11 @@ void boundary_pressure_2d(struct gen_state *g)
     dr = (float)(g->dx * g->dz);
     ncorr = 0;
     for (i = 1; i <= g->nb; i++) {
-        g->up[i] = 0.f;
-        g->wp[i] = 0.f;
+        /* floating-body particles keep their rigid-body velocity (6.2) */
+        if (i <= g->nbfm) {
+            g->up[i] = 0.f;
+            g->wp[i] = 0.f;
+        }
         if (i >= g->ms_ic1 && i <= g->ms_ic2)
             g->up[i] = g->ms_uceil;
         g->rhop[i] = g->rho0;
@@ -38,8 +42,10 @@ void boundary_pressure_2d(struct gen_state *g)
         g->pp[i] = g->B * (powf(g->rhop[i] / g->rho0, g->gamma) - 1.f);
         if (g->IBC == 1)
             g->pm[i] = g->rhop[i] * dr;
-        else
+        else if (i <= g->nbfm)
             g->pm[i] = 0.5f * g->rhop[i] * dr;
+        else
+            g->pm[i] = g->rhop[i] * dr;
     }
     if (g->i_initcond == 2 && g->i_correct == 1)
         gen_log_list(g, "cic", " boundary pressure corrected for ", ncorr,

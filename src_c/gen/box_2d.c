@@ -3,8 +3,8 @@
  * particle-generation.md 1 for beta and tan(beta), 3 for k0r): box size,
  * spacing, floor inclination, periodicity, the container boundaries (with
  * the Micro-SPH ceiling and cylinders, docs/microsph.md), the interior
- * walls, obstacles, wavemakers and gates (moving-boundaries.md 8; floating
- * bodies are refused) and the initial fluid. */
+ * walls, obstacles, wavemakers and gates (moving-boundaries.md 8), the
+ * floating bodies (ask_object, 4.6) and the initial fluid. */
 #include <math.h>
 
 #include "fortran_intrinsics.h"
@@ -112,7 +112,7 @@ int box_2d(struct gen_state *g)
     GEN_TRY(boundary_ceiling_2d(g));
     GEN_TRY(boundary_cylinder_2d(g));
 
-    /* B5 .. B9 objects (floating bodies: issue 13) */
+    /* B5 .. B9 objects */
     GEN_TRY(ask_flag(g, "add interior wall",
                      " Add an interior wall (1 = yes) ?", &g->iopt_wall));
     for (n = 1; n == 1 || j == 1; n++) {

@@ -7,10 +7,36 @@
  *     entry order, by the x interval the point falls in, left out when it
  *     lies less than 1.25 dz above the down-slope face (typed corner z3),
  *     0.75 dz above the first dz level above the top, or 0.75 dz above the
- *     up-slope face. */
+ *     up-slope face;
+ *   - the sliding wedge: left out when x lies in [x1 - dx/4, x2 + dx/4]
+ *     and z <= top + dz/2;
+ *   - each floating body: the point in the body frame (rotated back by
+ *     the body angle about the body's rotation centre) left out when
+ *     inside the outline enlarged by 0.99 dx, 0.99 dz. */
+#include <math.h>
+
 #include "fortran_intrinsics.h"
 #include "gen_deck.h"
 #include "gen_particles.h"
+
+/* 1 when (x, z) lies inside floating body b enlarged by 0.99 dx, dz */
+static int in_body(const struct gen_state *g, const struct gen_body *b,
+                   double x, double z)
+{
+    float a = (float)(x - b->xr), c = (float)(z - b->zr);
+    float xq = a * b->cs + c * b->sn, zq = -a * b->sn + c * b->cs;
+    float ex = (float)(0.99f * g->dx), ez = (float)(0.99f * g->dz);
+    if (b->type == 1)
+        return fabsf(xq) < 0.5f * b->sx + ex && fabsf(zq) < 0.5f * b->sz + ez;
+    /* Antifer, frame of the bottom-left corner: between the two sloping
+     * sides, above the bottom and below the top */
+    if (!(zq > -ez && zq < b->sz + ez))
+        return 0;
+    {
+        float off = b->r * b->sx * (zq / b->sz);
+        return xq > off - ex && xq < b->sx - off + ex;
+    }
+}
 
 int fill_exclude_2d(const struct gen_state *g, double x, double z)
 {
@@ -38,5 +64,11 @@ int fill_exclude_2d(const struct gen_state *g, double x, double z)
                     return 1;
             }
         }
+    if (g->iw2 >= g->iw1 && x >= g->wx1 - g->dx / 4.f &&
+        x <= g->wx2 + g->dx / 4.f && z <= g->wztop + g->dz / 2.f)
+        return 1;
+    for (int k = 0; k < g->nbody; k++)
+        if (in_body(g, &g->bodies[k], x, z))
+            return 1;
     return 0;
 }

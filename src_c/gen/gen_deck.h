@@ -12,7 +12,8 @@ int getdata_gen(struct gen_state *g);
 /* box_2d.c: the BOX block B1 .. B10 */
 int box_2d(struct gen_state *g);
 
-/* ask_object.c: the "add a floating body?" question; answer 1 refused */
+/* ask_object.c: the "add a floating body?" question and, while the
+ * answers are 1, the floating-body sub-blocks (4.6) */
 int ask_object(struct gen_state *g, const char *item, const char *prompt,
                int *iopt);
 
@@ -66,6 +67,15 @@ int rect_obstacle_2d(struct gen_state *g, int n, int iline);
 /* trapezoid_2d.c: a trapezoid obstacle, corners asked here (8.5); iline =
  * the line of the shape answer */
 int trapezoid_2d(struct gen_state *g, int n, int iline);
+
+/* floating_body_2d.c: floating body n (4.6): its answers, M, I, the
+ * centre (deck-format.md 5), then its particles (body_square_2d or
+ * body_antifer_2d); the body is appended to g->bodies */
+int floating_body_2d(struct gen_state *g, int n);
+
+/* wedge_2d.c: the sliding-wedge sub-block (4.5) and its particles
+ * (particle-generation.md 4), kept as g->iw1..g->iw2 */
+int wedge_2d(struct gen_state *g);
 
 /* beach_2d.c: the BEACH block C1 .. C14 (3.2) */
 int beach_2d(struct gen_state *g);

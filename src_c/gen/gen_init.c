@@ -59,6 +59,11 @@ void gen_init(struct gen_state *g, const char *deck, const char *text,
     g->iopt_gate = 0;
     g->iopt_FB = 0;
     g->iopt_RaichlenWedge = 0;
+    g->nbody = 0;
+    g->bodies = NULL;
+    g->iw1 = 0;
+    g->iw2 = -1;
+    g->tan_wedge = 0.f;
     g->fX1 = 0.0;
     g->fX2 = 0.0;
     g->fZ1 = 0.0;
@@ -112,6 +117,9 @@ void gen_free(struct gen_state *g)
     free(g->wms);
     free(g->gates);
     free(g->obsts);
+    free(g->bodies);
+    g->bodies = NULL;
+    g->nbody = 0;
     g->wms = NULL;
     g->gates = NULL;
     g->obsts = NULL;

@@ -70,4 +70,23 @@ void notes_objects_2d(struct gen_state *g);
  * forward, -1 backward */
 void link_chain_2d(struct gen_state *g, int ia, int ie, int idir);
 
+/* The floating-body layouts (particle-generation.md 4, 6.2): the
+ * particles of body b, single running coordinates on the dx, dz grid,
+ * rotated by theta, with the rigid-body velocity of b */
+
+/* body_square_2d.c: a square body, typed corner (xbl, zbl) and sizes X, Z,
+ * rotated about the centre */
+int body_square_2d(struct gen_state *g, const struct gen_body *b, float xbl,
+                   float zbl, float X, float Z, float theta);
+
+/* body_antifer_2d.c: an Antifer block: bottom length bot, top length top,
+ * height hgt, typed corner; rotated about the snapped bottom-left corner */
+int body_antifer_2d(struct gen_state *g, const struct gen_body *b, float xbl,
+                    float zbl, float bot, float top, float hgt, float theta);
+
+/* body_point_2d.c: appends the body point (x, z) rotated about (xr, zr)
+ * by (cs, sn) = (cos theta, sin theta), velocity of body b */
+int body_point_2d(struct gen_state *g, const struct gen_body *b, float x,
+                  float z, float xr, float zr, float cs, float sn);
+
 #endif /* MSPH_GEN_PARTICLES_H */

@@ -52,6 +52,22 @@ struct gen_wm {     /* one wavemaker (wavemaker / fort.66 block) */
 };
 #define GEN_NTRAP 2 /* trapezoids (the legacy corner table) */
 
+/* one floating body (deck-format.md 4.6, 5; Floating_Bodies.txt,
+ * file-formats.md 2.7): mass, inertia, the typed X_dim, Z_dim, density,
+ * specific weight, friction, centre, velocity and angular rate
+ * (anticlockwise, the deck's value) and the index of its last particle */
+struct gen_body {
+    float M, I, xdim, zdim, rho, sw, fric, xc, zc, u, w, om;
+    int ilast;
+    /* the fill exclusion (particle-generation.md 5): type (1 square,
+     * 2 Antifer), cos and sin of the angle, the rotation centre, the
+     * sizes (square: X, Z; Antifer: snapped bottom, top, height, and the
+     * typed r = (1 - top/bottom)/2) */
+    int type;
+    float cs, sn, xr, zr, sx, sz, st, r;
+};
+#define GEN_NBODY_MAX 40 /* bodies the legacy generator accepts (4.6) */
+
 struct gen_state {
     /* /part_d/, /part_r/: particles in IPART order (boundary 1..nb, then
      * fluid), index 1..np */
@@ -129,6 +145,15 @@ struct gen_state {
     struct gen_wm *wms;
     float trap[GEN_NTRAP][8], trap_s1[GEN_NTRAP], trap_s3[GEN_NTRAP];
     double wm_x;
+
+    /* floating bodies (deck-format.md 4.6) and the sliding wedge (4.5):
+     * the wedge particles are iw1..iw2 (0..-1: none), tan_wedge = the
+     * tan(beta) of Tsunami_Landslide.txt; wx1, wx2, wztop the wedge's x
+ * range and top (single) for the fill exclusion */
+    int nbody;
+    struct gen_body *bodies;
+    int iw1, iw2;
+    float tan_wedge, wx1, wx2, wztop;
 
     /* /deck_c/ (gen_item) and the deck reader */
     char gen_item[64];

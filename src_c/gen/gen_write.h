@@ -33,6 +33,10 @@ int write_microsph(struct gen_state *g);
  * obstacle, wavemaker, Floating_Bodies.txt, Tsunami_Landslide.txt */
 int write_side_files(struct gen_state *g);
 
+/* write_wedge_positions_2d.c: Benchmark_4_initialPositions.dat, x, z of
+ * the wedge particles (only with the wedge) */
+int write_wedge_positions_2d(struct gen_state *g);
+
 /* record helpers (open_out.c): one list-directed item per record */
 void put_list_int(FILE *f, int v);
 void put_list_real4(FILE *f, float v);

@@ -2,7 +2,9 @@
  * (legacy_f/gen/write_side_files.f; spec file-formats.md 2.4-2.9):
  * matlabin, gate, obstacle, wavemaker (and fort.66 for the wavemakers
  * after the first; moving-boundaries.md 8.2-8.4), Floating_Bodies.txt,
- * Tsunami_Landslide.txt (list-directed), and RESTART for start option 2
+ * Tsunami_Landslide.txt (list-directed; the bodies' blocks, the wedge's
+ * tan(beta), Benchmark_4_initialPositions.dat through
+ * write_wedge_positions_2d), and RESTART for start option 2
  * ('(I8,E16.8,I8,E16.8)': 0, 0.0, 0, dt). */
 #include <stdio.h>
 
@@ -114,12 +116,40 @@ int write_side_files(struct gen_state *g)
         GEN_TRY(close_out(g, "fort.66", f));
     }
 
+    /* the bodies' blocks (file-formats.md 2.7; Omega as in the deck) */
     GEN_TRY(open_out(g, "Floating_Bodies.txt", &f));
     put_list_int(f, g->iopt_FB);
     put_list_int(f, g->nbfm);
+    for (k = 0; k < g->nbody; k++) {
+        const struct gen_body *b = &g->bodies[k];
+        char a[18], c[18], d[18];
+        put_list_int(f, k + 1);
+        put_list_real4(f, b->M);
+        put_list_real4(f, b->I);
+        fort_list_real4(b->xdim, a);
+        fort_list_real4(b->zdim, c);
+        fprintf(f, "%s%s\n", a, c);
+        put_list_real4(f, b->rho);
+        put_list_real4(f, b->sw);
+        put_list_real4(f, b->fric);
+        fort_list_real4(b->xc, a);
+        fort_list_real4(b->zc, c);
+        fprintf(f, "%s%s\n", a, c);
+        fort_list_real4(b->u, a);
+        fort_list_real4(b->w, c);
+        fort_list_real4(b->om, d);
+        fprintf(f, "%s%s%s\n", a, c, d);
+        put_list_int(f, b->ilast);
+    }
     GEN_TRY(close_out(g, "Floating_Bodies.txt", f));
 
+    /* the wedge flag and tan(beta) (file-formats.md 2.6) */
     GEN_TRY(open_out(g, "Tsunami_Landslide.txt", &f));
     put_list_int(f, g->iopt_RaichlenWedge);
-    return close_out(g, "Tsunami_Landslide.txt", f);
+    if (g->iopt_RaichlenWedge == 1)
+        put_list_real4(f, g->tan_wedge);
+    GEN_TRY(close_out(g, "Tsunami_Landslide.txt", f));
+    if (g->iw2 >= g->iw1)
+        GEN_TRY(write_wedge_positions_2d(g));
+    return MSPH_OK;
 }
