@@ -11,15 +11,22 @@
 #include "gen_deck.h"
 #include "gen_particles.h"
 
+/* the sliding wedge's links are its own (wedge_2d): the last top point
+ * keeps next = i + 1 also when it is particle nb (G20: a fluid particle) */
+static int in_wedge(const struct gen_state *g, int i)
+{
+    return i >= g->iw1 && i <= g->iw2;
+}
+
 void links_default_2d(struct gen_state *g)
 {
     int ends[2] = {g->nbf, g->nb}, starts[2] = {1, g->nbf + 1};
     for (int k = 0; k < 2; k++) {
         int i = ends[k];
-        if (i >= 1 && i <= g->nb && g->inext[i] == i + 1)
+        if (i >= 1 && i <= g->nb && g->inext[i] == i + 1 && !in_wedge(g, i))
             g->inext[i] = i;
         i = starts[k];
-        if (i >= 1 && i <= g->nb && g->iprev[i] == i - 1)
+        if (i >= 1 && i <= g->nb && g->iprev[i] == i - 1 && !in_wedge(g, i))
             g->iprev[i] = i;
     }
 }
