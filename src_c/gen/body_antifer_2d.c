@@ -19,7 +19,7 @@ int body_antifer_2d(struct gen_state *g, const struct gen_body *b, float xbl,
 {
     double dx = g->dx, dz = g->dz;
     float r = 0.5f * (1.f - top / bot);
-    int ib1 = fort_nint_r8(xbl / dx), ib2 = fort_nint_r8((xbl + bot) / dx);
+    int ib1 = fort_nint_r8(xbl / dx);
     int it1 = fort_nint_r8((xbl + r * bot) / dx);
     int it2 = fort_nint_r8((xbl + bot - r * bot) / dx);
     int k1 = fort_nint_r8(zbl / dz), k2 = fort_nint_r8((zbl + hgt) / dz);
@@ -27,7 +27,7 @@ int body_antifer_2d(struct gen_state *g, const struct gen_body *b, float xbl,
     float x0 = (float)(ib1 * dx), z0 = (float)(k1 * dz);
     float step = r * bot / (float)(k2 - k1);
     float x = x0, z = z0;
-    int k, ia;
+    int k, ia, nbot;
 
     /* left face, upwards */
     ia = g->np + 1;
@@ -57,10 +57,12 @@ int body_antifer_2d(struct gen_state *g, const struct gen_body *b, float xbl,
         GEN_TRY(body_point_2d(g, b, x, z, x0, z0, cs, sn));
     }
     link_chain_2d(g, ia, g->np, 1);
-    /* bottom, back to the left */
+    /* bottom, back to the left: as many points as dx spacings fit
+     * between the right face's foot and the corner, plus one */
     ia = g->np + 1;
+    nbot = fort_nint_r8((x - x0) / dx) + 1;
     x = (float)(x + dx);
-    for (k = ib1 + 1; k <= ib2; k++) {
+    for (k = 1; k <= nbot; k++) {
         x = (float)(x - dx);
         GEN_TRY(body_point_2d(g, b, x, z, x0, z0, cs, sn));
     }

@@ -28,14 +28,10 @@ static int in_body(const struct gen_state *g, const struct gen_body *b,
     float ex = (float)(0.99f * g->dx), ez = (float)(0.99f * g->dz);
     if (b->type == 1)
         return fabsf(xq) < 0.5f * b->sx + ex && fabsf(zq) < 0.5f * b->sz + ez;
-    /* Antifer, frame of the bottom-left corner: between the two sloping
-     * sides, above the bottom and below the top */
-    if (!(zq > -ez && zq < b->sz + ez))
-        return 0;
-    {
-        float off = b->r * b->sx * (zq / b->sz);
-        return xq > off - ex && xq < b->sx - off + ex;
-    }
+    /* Antifer, frame of the snapped bottom-left corner: the references
+     * (G17, G19) drop the points of the bottom x height rectangle
+     * enlarged by 0.99 dx, 0.99 dz, the sloping sides play no part */
+    return xq > -ex && xq < b->sx + ex && zq > -ez && zq < b->sz + ez;
 }
 
 int fill_exclude_2d(const struct gen_state *g, double x, double z)
