@@ -9,6 +9,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "fortran_intrinsics.h"
 #include "gen_deck.h"
@@ -43,6 +44,13 @@ static void antifer_snap(const struct gen_state *g, float xbl, float zbl,
     *hs = (float)((k2 - k1) * g->dz);
 }
 
+/* 1 when the environment asks for Antifer bodies with the spec's inertia */
+static int antifer_allowed(void)
+{
+    const char *v = getenv("MSPH_GEN_ANTIFER");
+    return v != NULL && strcmp(v, "1") == 0;
+}
+
 int floating_body_2d(struct gen_state *g, int n)
 {
     char it[64];
@@ -75,6 +83,20 @@ int floating_body_2d(struct gen_state *g, int n)
                         "gen refuses and writes no file; answer 1 (square) "
                         "or 2 (Antifer)",
                         fmt_int(itype).s);
+    /* the Antifer's moment of inertia: the formula of deck-format.md 5
+     * does not give the legacy's value (G17: 1.50922859 against
+     * 3.08613801; G19: 0.429935426 against 0.990758955), everything else
+     * of the body is reproduced; refused unless MSPH_GEN_ANTIFER=1 asks
+     * for that formula (a note on the log) */
+    if (itype == 2 && !antifer_allowed())
+        return gen_fail(g, MSPH_ESCOPE, ltype, it,
+                        "type 2 (Antifer) is not supported yet: the moment "
+                        "of inertia the legacy writes to "
+                        "Floating_Bodies.txt is not the one of spec "
+                        "deck-format.md 5 (reference G17: 3.08613801, the "
+                        "formula gives 1.50922859), so the solver would "
+                        "turn the body differently; MSPH_GEN_ANTIFER=1 "
+                        "generates it with the spec's formula");
 
     if (itype == 1) {
         snprintf(it, sizeof it, "floating body %s X, Z dimensions",
@@ -205,6 +227,11 @@ int floating_body_2d(struct gen_state *g, int n)
         b->r = 0.5f * (1.f - dim[1] / dim[0]);
         GEN_TRY(body_antifer_2d(g, b, cor[0], cor[1], dim[0], dim[1], dim[2],
                                 theta));
+        gen_log_printf(g,
+                       " note: floating body %s (Antifer): I = %s from the "
+                       "formula of spec deck-format.md 5, which does not "
+                       "reproduce the legacy's value (MSPH_GEN_ANTIFER=1)",
+                       fmt_int(n).s, fmt_real(b->I).s);
     }
     b->ilast = g->np;
     gen_log_list(g, "cicici", " floating body ", n, ": particles ", i0,
