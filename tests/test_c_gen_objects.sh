@@ -79,10 +79,8 @@ W4=$REF/W4_beach_trapezoid_prescribed_paddle_symplectic/deck.txt
 edit "$G11" "$TMP/trap3.txt" 'NR==29 {for (t = 0; t < 2; t++) {print "1  another obstacle"; print "2  trapezoid";
   print "0.60,0.0"; print "0.62,0.02"; print "0.64,0.02"; print "0.66,0.0"}; print "0  no more"; next} {print}'
 refuse third_trapezoid 36 "obstacle 3 shape" "$TMP/trap3.txt"
-edit "$G11" "$TMP/wedge.txt" 'NR==36 {sub(/^[^ \t]*/, "1")} {print}'
-refuse sliding_wedge 36 "add sliding wedge" "$TMP/wedge.txt"
-edit "$G11" "$TMP/fb.txt" 'NR==37 {sub(/^[^ \t]*/, "1")} {print}'
-refuse beach_floating_body 37 "add floating body: answer 1 is not supported by legacy_f" "$TMP/fb.txt"
+# (the sliding wedge and the floating bodies are generated now: their
+# checks and refusals are in tests/test_c_gen_bodies.sh)
 edit "$G11" "$TMP/solitary.txt" 'NR==44 {sub(/^[^ \t]*/, "1")} {print}'
 refuse solitary_wave 44 "add solitary wave" "$TMP/solitary.txt"
 edit "$G11" "$TMP/periodic.txt" 'NR==21 {sub(/^[^ \t]*/, "1,0,0")} {print}'

@@ -171,6 +171,10 @@ int beach_2d(struct gen_state *g)
                         "a sliding wedge together with a wavemaker is a "
                         "legacy stop (spec deck-format.md 3.2 C10, 8); "
                         "answer 0 or drop the wavemaker");
+    if (g->iopt_RaichlenWedge == 1 && !(g->tan_beta > 0.f))
+        return gen_fail(g, MSPH_EINPUT, rd->ln[0], it,
+                        "the wedge slides on the slope: the slope angle "
+                        "must be > 0 (the legacy divides by tan(beta))");
     if (g->iopt_RaichlenWedge == 1)
         GEN_TRY(wedge_2d(g));
     g->nbfm = g->np;

@@ -65,11 +65,6 @@ int wedge_2d(struct gen_state *g)
             return gen_fail(g, MSPH_EINPUT, rd->ln[0], it,
                             "dxW and dzW must be > 0");
     }
-    if (!(g->tan_beta > 0.f))
-        return gen_fail(g, MSPH_EINPUT, line, "add sliding wedge",
-                        "the wedge slides on the slope: the slope angle "
-                        "must be > 0 (the legacy divides by tan(beta))");
-
     /* the geometry, in single (particle-generation.md 4) */
     sb = g->tan_beta;
     xb = (float)((fort_int_r8(g->vlx1 / g->dx) + 1) * g->dx);
