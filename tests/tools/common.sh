@@ -53,10 +53,12 @@ vrows() {
 }
 # ahead_of_legacy_f MSG: true when MSG is legacy_f's generator refusing, as
 # not supported, an option that msph gen implements (issue 12: interior
-# walls, obstacles, wavemakers, gates, geometry 2 = BEACH)
+# walls, obstacles, wavemakers, gates, geometry 2 = BEACH; issue 13:
+# floating bodies, the sliding wedge)
 ahead_of_legacy_f() {
   [[ $1 == *"not supported by legacy_f"* ]] &&
     [[ $1 == *": add interior wall: "* || $1 == *": add obstacle: "* ||
        $1 == *": add wavemaker: "* || $1 == *": add gate: "* ||
-       $1 == *": geometry: answer 2 "* ]]
+       $1 == *": geometry: answer 2 "* || $1 == *": add floating body: "* ||
+       $1 == *": add sliding wedge: "* ]]
 }
