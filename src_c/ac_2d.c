@@ -11,6 +11,14 @@ void ac_2d(struct sph_state *s)
 {
     const struct sph_indat_i *ii = s->ii;
     int nstart = s->ci->nstart, np = ii->np;
+    /* the per-evaluation body sums (floating-bodies.md 1) */
+    for (int k = 1; k <= s->fi->num_FB; k++) {
+        s->fr->FB_Fx[k] = 0.0f;
+        s->fr->FB_Fz[k] = 0.0f;
+        s->fr->FB_Xfric[k] = 0.0f;
+        s->fr->FB_Zfric[k] = 0.0f;
+        s->fi->n_fric[k] = 0;
+    }
     for (int i = ii->nbfm + 1; i <= ii->nb; i++)
         ac_prepare_2d(s, i);
     for (int i = nstart; i <= np; i++) {

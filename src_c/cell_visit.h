@@ -95,4 +95,27 @@ visit_same_cell(struct sph_state *s, struct sph_visit_acc *acc, int j1,
     }
 }
 
+/* same-cell visit of the boundary particles of cell j1 among themselves,
+ * every pair with j after i in the list (the floating-body variants'
+ * first part of a pass-A self visit, floating-bodies.md 3.1) */
+static inline __attribute__((always_inline)) void
+visit_same_cell_boundary(struct sph_state *s, struct sph_visit_acc *acc,
+                         int j1, sph_pair_fn pair)
+{
+    float fourh2 = s->cr->fourh2;
+    const int *list1 = sph_cell_list(s, j1, 1);
+    int n1 = *sph_nc(s, j1, 1);
+    for (int ii = 1; ii <= n1; ii++) {
+        int i = list1[ii];
+        for (int jj = ii + 1; jj <= n1; jj++) {
+            int j = list1[jj];
+            xz_t drx = s->xp[i] - s->xp[j];
+            xz_t drz = s->zp[i] - s->zp[j];
+            float rr2 = (float)(drx * drx + drz * drz);
+            if (rr2 < fourh2 && rr2 > 1.e-18f)
+                pair(s, acc, i, j, drx, drz, rr2);
+        }
+    }
+}
+
 #endif /* MSPH_CELL_VISIT_H */

@@ -1,6 +1,7 @@
 /* poute_2d.c -- snapshot files in the legacy layouts: np lines 7E16.8 of
  * x, z, u, w, rho, p, m; one list-directed DT line (time, dt1, dt2,
- * dtnew); Floating_Bodies.RESTART = "0 / 0"; VORT = one E16.8 per
+ * dtnew); Floating_Bodies.RESTART (the flag, nbfm and the bodies'
+ * current state, list-directed; "0 / 0" without bodies); VORT = one E16.8 per
  * particle, 0 for boundary particles (spec file-formats.md 3.1-3.3, 3.6;
  * twin of legacy_f/poute_2D.f).  File names are I4.4-numbered like the
  * legacy's ("****" above 9999).  Whole files appear at once (atomic_file);
@@ -62,6 +63,64 @@ static int write_vorticity(struct sph_state *s, const char *name)
     return atomic_close(&f, &s->err);
 }
 
+/* one list-directed record of n REAL*4 values */
+static void list_reals(FILE *fp, int n, const float *v)
+{
+    char f[18];
+    for (int k = 0; k < n; k++) {
+        fort_list_real4(v[k], f);
+        fputs(f, fp);
+    }
+    fputc('\n', fp);
+}
+
+/* one list-directed record of an XZ-kind pair */
+static void list_xz(FILE *fp, xz_t a, xz_t b)
+{
+    char f[2][27];
+    if (sizeof(xz_t) == 8) {
+        fort_list_real8(a, f[0]);
+        fort_list_real8(b, f[1]);
+    } else {
+        fort_list_real4((float)a, f[0]);
+        fort_list_real4((float)b, f[1]);
+    }
+    fprintf(fp, "%s%s\n", f[0], f[1]);
+}
+
+/* Floating_Bodies.RESTART: the flag, nbfm and the bodies with their
+ * current centre and velocities (file-formats.md 3.6) */
+static int write_bodies(struct sph_state *s)
+{
+    const struct sph_bodies_i *fi = s->fi;
+    const struct sph_bodies_r *fr = s->fr;
+    atomic_file fb;
+    if (atomic_open(&fb, "Floating_Bodies.RESTART", &s->err) != MSPH_OK)
+        return s->err.status;
+    FILE *fp = fb.fp;
+    char iv[13];
+    fort_list_int(fi->num_FB > 0 ? fi->iopt_FloatingBodies : 0, iv);
+    fprintf(fp, "%s\n", iv);
+    fort_list_int(s->ii->nbfm, iv);
+    fprintf(fp, "%s\n", iv);
+    for (int k = 1; k <= fi->num_FB; k++) {
+        fort_list_int(k, iv);
+        fprintf(fp, "%s\n", iv);
+        list_reals(fp, 1, &fr->FB_M[k]);
+        list_reals(fp, 1, &fr->FB_I[k]);
+        list_reals(fp, 2, (const float[]){fr->FB_Xdim[k], fr->FB_Zdim[k]});
+        list_reals(fp, 1, &fr->FB_rho[k]);
+        list_reals(fp, 1, &fr->FB_sw[k]);
+        list_reals(fp, 1, &fr->FB_mu[k]);
+        list_xz(fp, s->FB_Xc[k], s->FB_Zc[k]);
+        list_reals(fp, 3,
+                   (const float[]){fr->FB_U[k], fr->FB_W[k], fr->FB_Omega[k]});
+        fort_list_int(fi->nb_FB[k], iv);
+        fprintf(fp, "%s\n", iv);
+    }
+    return atomic_close(&fb, &s->err);
+}
+
 int poute_2d(struct sph_state *s, int ikind)
 {
     char name[40];
@@ -97,11 +156,5 @@ int poute_2d(struct sph_state *s, int ikind)
     if (s->mi->i_microsph == 1 && (st = poute_microsph_2d(s, ikind)) != MSPH_OK)
         return st;
 
-    atomic_file fb;
-    if (atomic_open(&fb, "Floating_Bodies.RESTART", &s->err) != MSPH_OK)
-        return s->err.status;
-    char i0[13];
-    fort_list_int(0, i0);
-    fprintf(fb.fp, "%s\n%s\n", i0, i0);
-    return atomic_close(&fb, &s->err);
+    return write_bodies(s);
 }

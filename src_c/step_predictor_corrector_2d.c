@@ -12,6 +12,7 @@ int step_predictor_corrector_2d(struct sph_state *s)
     const struct sph_indat_i *ii = s->ii;
     int nb = ii->nb, np = ii->np;
     float dt_2 = 0.5f * s->ir->dt;
+    s->fr->ht_FB = dt_2; /* the rigid-body half step (floating-bodies.md 6) */
     float dt_p, rho0 = s->ir->rho0;
     int st = step_first_half(s, dt_2, &dt_p);
     if (st != MSPH_OK)

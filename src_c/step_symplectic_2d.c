@@ -19,6 +19,7 @@ int step_symplectic_2d(struct sph_state *s)
     const struct sph_indat_i *ii = s->ii;
     int nb = ii->nb, np = ii->np;
     float dt = s->ir->dt, dt_2 = 0.5f * dt;
+    s->fr->ht_FB = dt_2; /* the rigid-body half step (floating-bodies.md 6) */
     float dt_p, rho0 = s->ir->rho0;
     int st = step_first_half(s, dt_2, &dt_p);
     if (st != MSPH_OK)

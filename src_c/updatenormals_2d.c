@@ -11,10 +11,13 @@ void updatenormals_2d(struct sph_state *s, int n1, int n2)
 {
     for (int ib = n1; ib <= n2; ib++) {
         int ip = s->iBP_prev[ib], iq = s->iBP_next[ib];
-        float dxf = (float)(s->xp[iq] - s->xp[ib]);
-        float dzf = (float)(s->zp[iq] - s->zp[ib]);
-        float dxb = (float)(s->xp[ib] - s->xp[ip]);
-        float dzb = (float)(s->zp[ib] - s->zp[ip]);
+        /* the positions rounded to single first (floating-bodies.md 5
+         * step 13; no change in single-XZ builds) */
+        float xb = (float)s->xp[ib], zb = (float)s->zp[ib];
+        float dxf = (float)s->xp[iq] - xb;
+        float dzf = (float)s->zp[iq] - zb;
+        float dxb = xb - (float)s->xp[ip];
+        float dzb = zb - (float)s->zp[ip];
         if (iq == ib) {
             dxf = dxb;
             dzf = dzb;

@@ -1,6 +1,7 @@
 /* variable_time_step_2d.c -- dt1 from the largest SPH acceleration (the
  * particle found without gravity, gravity added afterwards; ties to the
- * later index), dt2 from the largest sound speed and the viscous monitor
+ * later index; with floating bodies also the body particles' force per
+ * mass, floating-bodies.md 2), dt2 from the largest sound speed and the viscous monitor
  * (spec algorithm.md 10, 17.11; twin of legacy_f/variable_time_step_2D.f). */
 #include "variable_time_step_2d.h"
 
@@ -20,6 +21,24 @@ void variable_time_step_2d(struct sph_state *s)
         }
         if (s->cs[i] >= cs_max)
             cs_max = s->cs[i];
+    }
+    if (s->fi->num_FB > 0) {
+        /* the body particles: their a is a force (floating-bodies.md 2) */
+        for (int i = s->ii->nbfm + 1; i <= s->ii->nb; i++) {
+            float fa =
+                sqrtf(s->ax[i] * s->ax[i] + s->az[i] * s->az[i]) / s->pm[i];
+            if (fa >= fa_max) {
+                i_max = i;
+                fa_max = fa;
+            }
+            if (s->cs[i] >= cs_max)
+                cs_max = s->cs[i];
+            float v = sqrtf(s->up[i] * s->up[i] + s->wp[i] * s->wp[i]);
+            if (v >= cs_max)
+                cs_max = v;
+        }
+        if (!(fa_max > 0.0f))
+            i_max = 0;
     }
     float y;
     if (s->mi->i_microsph == 1) {
