@@ -1,5 +1,6 @@
 /* updatenormals_2d.c -- from the two linked neighbours (a self link is
- * replaced by the mirror image of the other one): n = (-d_z, d_x)/|d| with
+ * replaced by the mirror image of the other one, positions rounded to
+ * single): n = (-d_z, d_x)/|d| with
  * d = d_fwd + d_back, t = (n_z, -n_x), spacings |d_fwd|, |d_back| (0.001 h
  * when zero) (spec algorithm.md 7.2, particle-generation.md 3.2; twin of
  * legacy_f/updateNormals_2D.f). */
@@ -12,20 +13,21 @@ void updatenormals_2d(struct sph_state *s, int n1, int n2)
     for (int ib = n1; ib <= n2; ib++) {
         int ip = s->iBP_prev[ib], iq = s->iBP_next[ib];
         /* the positions rounded to single first (floating-bodies.md 5
-         * step 13; no change in single-XZ builds) */
+         * step 13; no change in single-XZ builds); a missing neighbour is
+         * the mirror image of the other one */
         float xb = (float)s->xp[ib], zb = (float)s->zp[ib];
-        float dxf = (float)s->xp[iq] - xb;
-        float dzf = (float)s->zp[iq] - zb;
-        float dxb = xb - (float)s->xp[ip];
-        float dzb = zb - (float)s->zp[ip];
-        if (iq == ib) {
-            dxf = dxb;
-            dzf = dzb;
-        }
+        float xp = (float)s->xp[ip], zp = (float)s->zp[ip];
+        float xq = (float)s->xp[iq], zq = (float)s->zp[iq];
         if (ip == ib) {
-            dxb = dxf;
-            dzb = dzf;
+            xp = xb - (xq - xb);
+            zp = zb - (zq - zb);
         }
+        if (iq == ib) {
+            xq = xb + (xb - xp);
+            zq = zb + (zb - zp);
+        }
+        float dxf = xq - xb, dzf = zq - zb;
+        float dxb = xb - xp, dzb = zb - zp;
         float dxs = dxf + dxb, dzs = dzf + dzb;
         float rn = sqrtf(dxs * dxs + dzs * dzs);
         if (rn > 0.0f) {
