@@ -113,7 +113,7 @@ int read_bodies_2d(struct sph_state *s)
         int k;
         if ((st = ld_read_int(&rd, "body number", &k, e)) != MSPH_OK)
             break;
-        if (k != fi->num_FB + 1) {
+        if (k > NFB_MAX || k != fi->num_FB + 1) {
             st = msph_error_set(e, MSPH_EINPUT, fname, rd.ln[0],
                                 "body number",
                                 k > NFB_MAX ? "%d: at most %d floating bodies"
