@@ -1,12 +1,14 @@
 /* read_objects_2d.c -- the moving-object files gate, wavemaker (and a
- * prescribed paddle's motion file), Tsunami_Landslide.txt and
- * Floating_Bodies.txt, which must all exist.  Only the first gate and the
- * first wavemaker are described; sliding wedges and floating bodies (a
- * flag of 1) are outside the scope; a multi-frequency piston with
- * t_w(1) >= 0 is refused (the legacy gives NaN paddle positions).  Prints
- * a "note:" line for each legacy behaviour it reproduces (spec
- * moving-boundaries.md 2, 3, 9; file-formats.md 2.4-2.7; twin of
- * legacy_f/read_objects_2D.f). */
+ * prescribed paddle's motion file), Tsunami_Landslide.txt (flag 1: the
+ * sliding wedge, read_wedge_2d) and Floating_Bodies.txt (flag 1: the
+ * floating bodies, read_bodies_2d), which must all exist; then the IPART
+ * (or PART) positions x_ini, z_ini of the boundary particles.  Only the
+ * first gate and the first wavemaker are described; a multi-frequency
+ * piston with t_w(1) >= 0 is refused (the legacy gives NaN paddle
+ * positions), and so is a Riemann solver with floating bodies (issue 14).
+ * Prints a "note:" line for each legacy behaviour it reproduces (spec
+ * moving-boundaries.md 2, 3, 9; floating-bodies.md 1, 9, 10;
+ * file-formats.md 2.4-2.7; twin of legacy_f/read_objects_2D.f). */
 #include "read_objects_2d.h"
 
 #include <math.h>
