@@ -1,8 +1,8 @@
-/* dump_state_2d.c -- index, x, z, u, w, rho, p and, for fluid particles,
- * the first-stage ax, az, drho/dt, in the layout of the instrumented
- * legacy solver's dumps (../shared/sphysics-ref/V1_.../dumps: Fortran
- * (i6, 1pe17.8e3) fields, positions 1pe26.16e3 when double; twin of
- * legacy_f/dump_state_2D.f). */
+/* dump_state_2d.c -- index, x, z, u, w, rho, p and, for fluid particles
+ * (and floating-body particles), the first-stage ax, az, drho/dt, in the
+ * layout of the instrumented legacy solver's dumps
+ * (../shared/sphysics-ref/V1_.../dumps: Fortran (i6, 1pe17.8e3) fields,
+ * positions 1pe26.16e3 when double; twin of legacy_f/dump_state_2D.f). */
 #include "dump_state_2d.h"
 
 #include <stdio.h>
@@ -54,7 +54,8 @@ int dump_state_2d(struct sph_state *s, int iwhich)
         }
         double v[7] = {s->up[i],      s->wp[i],      s->rhop[i],   s->p[i],
                        s->ax_dump[i], s->az_dump[i], s->ar_dump[i]};
-        int n = i <= s->ii->nb ? 4 : 7;
+        int rates = i > s->ii->nb || (s->fi->num_FB > 0 && i > s->ii->nbfm);
+        int n = rates ? 7 : 4;
         for (int k = 0; k < n; k++) {
             fmt_1pe(v[k], 17, 8, f);
             fputs(f, fp);

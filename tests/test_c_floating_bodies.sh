@@ -10,6 +10,8 @@
 #    bodies are refused before any output (the file and line named);
 #  - the legacy-defect note: lines appear for W5, W6, W7 (each run's own
 #    items) and no floating-body note for a BOX deck without bodies;
+#  - the dumps of steps 1, 2 of W5 and W6 (body-particle rates included)
+#    equal the reference dumps;
 #  - Verlet with bodies: the note line, the body particles' x, z in every
 #    PART and EPART equal IPART, the centre in Floating_Bodies.RESTART is
 #    the initial one (floating-bodies.md 8).
@@ -92,6 +94,18 @@ setup "$w/n7" "$W7"; short "$w/n7"; notes "W7 notes" "$w/n7" "9 "
 mkdir -p "$w/box" && (cd "$w/box" && "$MSPH" gen "$REPO/inputs/short/s01_gaussian_pc_artificial.txt" > /dev/null 2>&1)
 indat "$w/box" 31 0.002
 notes "BOX deck without bodies" "$w/box" ""
+
+# the debugging dumps of steps 1 and 2 (state, fluid and body-particle
+# rates of the first force evaluation) equal the reference's dumps
+for r in "$W5" "$W6"; do
+  n=${r##*/}; setup "$w/d_$n" "$r"; short "$w/d_$n"
+  (cd "$w/d_$n" && MSPH_DUMP_STEPS=1,2 "$MSPH" solve > /dev/null 2>&1)
+  for st in 0001 0002; do
+    if cmp -s <(grep -v '^#' "$w/d_$n/dump_step$st.txt" 2> /dev/null) <(grep -v '^#' "$r/dumps/dump_step$st.txt"); then
+      pass "$n: dump_step$st.txt equals the reference dump"
+    else fail "$n: dump_step$st.txt differs from the reference dump"; fi
+  done
+done
 
 # Verlet with bodies: frozen
 setup "$w/verlet" "$W5"; short "$w/verlet"; indat "$w/verlet" 2 2; indat "$w/verlet" 45 40
