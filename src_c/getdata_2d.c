@@ -310,10 +310,6 @@ int getdata_2d(struct sph_state *s)
     ii->nbfm = 0;
     if ((st = read_objects_2d(s)) != MSPH_OK)
         return st;
-    /* the start-up normals of a floating-body run, with the arithmetic
-     * of its updates (floating-bodies.md 5 step 13) */
-    if (ii->IBC == 1 && s->fi->num_FB > 0)
-        updatenormals_2d(s, 1, ii->nb);
 
     constants(s);
     if ((st = grid(s)) != MSPH_OK)

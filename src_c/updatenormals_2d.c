@@ -1,7 +1,6 @@
-/* updatenormals_2d.c -- from the two linked neighbours (a self link is
- * replaced by the mirror image of the other one; with floating bodies
- * the positions are rounded to single and the missing neighbour mirrored
- * as a point first, floating-bodies.md 5 step 13): n = (-d_z, d_x)/|d| with
+/* updatenormals_2d.c -- from the two linked neighbours (the positions
+ * rounded to single, a self link replaced by the mirror image of the other
+ * neighbour, floating-bodies.md 5 step 13): n = (-d_z, d_x)/|d| with
  * d = d_fwd + d_back, t = (n_z, -n_x), spacings |d_fwd|, |d_back| (0.001 h
  * when zero) (spec algorithm.md 7.2, particle-generation.md 3.2; twin of
  * legacy_f/updateNormals_2D.f). */
@@ -13,40 +12,22 @@ void updatenormals_2d(struct sph_state *s, int n1, int n2)
 {
     for (int ib = n1; ib <= n2; ib++) {
         int ip = s->iBP_prev[ib], iq = s->iBP_next[ib];
-        float dxf, dzf, dxb, dzb;
-        if (s->fi->num_FB > 0) {
-            /* floating-body runs (floating-bodies.md 5 step 13): the
-             * positions rounded to single, a missing neighbour mirrored as
-             * a point, then the differences */
-            float xb = (float)s->xp[ib], zb = (float)s->zp[ib];
-            float xp = (float)s->xp[ip], zp = (float)s->zp[ip];
-            float xq = (float)s->xp[iq], zq = (float)s->zp[iq];
-            if (ip == ib) {
-                xp = xb - (xq - xb);
-                zp = zb - (zq - zb);
-            }
-            if (iq == ib) {
-                xq = xb + (xb - xp);
-                zq = zb + (zb - zp);
-            }
-            dxf = xq - xb;
-            dzf = zq - zb;
-            dxb = xb - xp;
-            dzb = zb - zp;
-        } else {
-            dxf = (float)(s->xp[iq] - s->xp[ib]);
-            dzf = (float)(s->zp[iq] - s->zp[ib]);
-            dxb = (float)(s->xp[ib] - s->xp[ip]);
-            dzb = (float)(s->zp[ib] - s->zp[ip]);
-            if (iq == ib) {
-                dxf = dxb;
-                dzf = dzb;
-            }
-            if (ip == ib) {
-                dxb = dxf;
-                dzb = dzf;
-            }
+        /* the positions rounded to single (also in double-XZ builds), a
+         * missing neighbour mirrored as a point, then the differences
+         * (floating-bodies.md 5 step 13) */
+        float xb = (float)s->xp[ib], zb = (float)s->zp[ib];
+        float xp = (float)s->xp[ip], zp = (float)s->zp[ip];
+        float xq = (float)s->xp[iq], zq = (float)s->zp[iq];
+        if (ip == ib) {
+            xp = xb - (xq - xb);
+            zp = zb - (zq - zb);
         }
+        if (iq == ib) {
+            xq = xb + (xb - xp);
+            zq = zb + (zb - zp);
+        }
+        float dxf = xq - xb, dzf = zq - zb;
+        float dxb = xb - xp, dzb = zb - zp;
         float dxs = dxf + dxb, dzs = dzf + dzb;
         float rn = sqrtf(dxs * dxs + dzs * dzs);
         if (rn > 0.0f) {
