@@ -9,6 +9,8 @@ c     that region's Z2.  Then p = B*((rho/rho0)**gamma - 1) and, with
 c     dr = dx*dz rounded to single, m = 0.5*rho*dr (Dalrymple) or
 c     rho*dr (Monaghan), all single.  Velocities are 0, but u = U on
 c     the Micro-SPH ceiling ms_ic1..ms_ic2, docs/microsph.md).
+c     Floating-body particles nbfm+1..nb keep the rigid-body velocity
+c     of their creation and have m = rho*dr with both BCs (6.2).
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
       integer i, ncorr
@@ -18,8 +20,10 @@ c     ------------------------------------------------------------------
       dr = real(dx*dz, 4)
       ncorr = 0
       do i = 1, nb
-         up(i) = 0.
-         wp(i) = 0.
+         if (i .le. nbfm) then
+            up(i) = 0.
+            wp(i) = 0.
+         endif
          if (i .ge. ms_ic1 .and. i .le. ms_ic2) up(i) = ms_uceil
          rhop(i) = rho0
          x = xp(i)
@@ -32,7 +36,7 @@ c     ------------------------------------------------------------------
             endif
          endif
          pp(i) = B*((rhop(i)/rho0)**gamma - 1.)
-         if (IBC .eq. 1) then
+         if (IBC .eq. 1 .or. i .gt. nbfm) then
             pm(i) = rhop(i)*dr
          else
             pm(i) = 0.5*rhop(i)*dr

@@ -13,6 +13,7 @@ c     ------------------------------------------------------------------
       external paddle_x_2D
       integer t
       real zf
+      double precision xb, zb
 
       fill_exclude_2D = .false.
       if (i_geometry .eq. 2 .and. iopt_wm1 .eq. 1 .and. nwm .gt. 0)
@@ -22,6 +23,17 @@ c     ------------------------------------------------------------------
             return
          endif
       endif
+      do t = 1, nfb
+         if (fb_type(t) .eq. 1) then
+            xb = (x - fb_xc(t))*fb_ct(t) + (z - fb_zc(t))*fb_st(t)
+            zb = -(x - fb_xc(t))*fb_st(t) + (z - fb_zc(t))*fb_ct(t)
+            if (abs(xb) .lt. 0.5*fb_X(t) + 0.99*dx .and.
+     &          abs(zb) .lt. 0.5*fb_Z(t) + 0.99*dz) then
+               fill_exclude_2D = .true.
+               return
+            endif
+         endif
+      end do
       if (i_lasttrap .ne. 1) return
       do t = 1, ntrap
          if (x .ge. tr_x(4,t)) then

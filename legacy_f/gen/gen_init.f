@@ -113,4 +113,8 @@ c     Micro-SPH block: absent; the defaults of docs/microsph.md
       ms_off(1) = 0.d0
       ms_off(2) = 0.d0
       g_hyd = g
+      nfb = 0
+      wd_i1 = 0
+      wd_i2 = -1
+      tan_wedge = 0.
       end

@@ -4,6 +4,7 @@ c     The small files of the generator (file-formats.md 2.4 - 2.9):
 c     matlabin, gate, obstacle, wavemaker, Floating_Bodies.txt,
 c     Tsunami_Landslide.txt (list-directed), and RESTART for start
 c     option 2, and fort.66 for the wavemakers after the first one.
+c     The wedge positions file: write_wedge_positions_2D.
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
       integer iu, j, n
@@ -80,12 +81,28 @@ c     (the legacy closes the file after the first one, 8.3)
       if (nwm .ge. 2) close(iu)
       iu = 24
 
+c     Floating_Bodies.txt: flag, nbfm, then one block per body (2.7)
       call open_out(iu, 'Floating_Bodies.txt')
       write(iu,*) iopt_FB
       write(iu,*) nbfm
+      do j = 1, nfb
+         write(iu,*) j
+         write(iu,*) fb_M(j)
+         write(iu,*) fb_I(j)
+         write(iu,*) fb_X(j), fb_Z(j)
+         write(iu,*) fb_rho(j)
+         write(iu,*) fb_sw(j)
+         write(iu,*) fb_mu(j)
+         write(iu,*) fb_xc(j), fb_zc(j)
+         write(iu,*) fb_U(j), fb_W(j), fb_Om(j)
+         write(iu,*) fb_last(j)
+      end do
       close(iu)
 
+c     Tsunami_Landslide.txt: the wedge flag, and tan(beta) with a
+c     wedge (2.6)
       call open_out(iu, 'Tsunami_Landslide.txt')
       write(iu,*) iopt_RaichlenWedge
+      if (iopt_RaichlenWedge .eq. 1) write(iu,*) tan_wedge
       close(iu)
       end
