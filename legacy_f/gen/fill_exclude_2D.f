@@ -5,6 +5,12 @@ c     generation.md 5, moving-boundaries.md 8.3, 8.5); .true. drops
 c     the candidate and its BCC companion.
 c       * BEACH with a wavemaker: drop if x <= X_paddle(z) + dx/2 of
 c         the last wavemaker entered (a BOX makes no paddle test);
+c       * floating bodies, in the body frame (rotated back by the body
+c         angle): square, about its centre: drop if |x'| < X/2 +
+c         0.99 dx and |z'| < Z/2 + 0.99 dz; Antifer, about the snapped
+c         bottom-left corner: drop if -0.99 dx < x' < bottom + 0.99 dx
+c         and -0.99 dz < z' < height + 0.99 dz (the snapped box: no
+c         sloping-side test is seen in G17, G19, docs/fidelity.md);
 c       * when the last obstacle entered was a trapezoid: the
 c         trapezoids in entry order, the first one rejecting wins.
 c     ------------------------------------------------------------------
@@ -29,6 +35,15 @@ c     ------------------------------------------------------------------
             zb = -(x - fb_xc(t))*fb_st(t) + (z - fb_zc(t))*fb_ct(t)
             if (abs(xb) .lt. 0.5*fb_X(t) + 0.99*dx .and.
      &          abs(zb) .lt. 0.5*fb_Z(t) + 0.99*dz) then
+               fill_exclude_2D = .true.
+               return
+            endif
+         else
+            xb = (x - fb_x0(t))*fb_ct(t) + (z - fb_z0(t))*fb_st(t)
+            zb = -(x - fb_x0(t))*fb_st(t) + (z - fb_z0(t))*fb_ct(t)
+            if (xb .gt. -0.99*dx .and. xb .lt. fb_bot(t) + 0.99*dx
+     &          .and. zb .gt. -0.99*dz .and.
+     &          zb .lt. fb_hgt(t) + 0.99*dz) then
                fill_exclude_2D = .true.
                return
             endif
