@@ -11,7 +11,7 @@ c     generated in memory before the first file is written, so a bad
 c     deck (message on stderr, exit status 1) leaves the folder as it
 c     was.  Files written: INDAT, IPART, matlabin, gate, obstacle,
 c     wavemaker (fort.66 for further wavemakers), Floating_Bodies.txt,
-c     Tsunami_Landslide.txt,
+c     Tsunami_Landslide.txt, Benchmark_4_initialPositions.dat (wedge),
 c     NORMALS.init (Monaghan BC), RESTART (start option 2),
 c     precision_kind.2D and, when the deck starts with a Micro-SPH
 c     block, MICROSPH.  See docs/decks.md and docs/microsph.md.
@@ -35,6 +35,7 @@ c --- everything is known: write the files
       call write_INDAT
       call write_IPART
       call write_side_files
+      if (iopt_RaichlenWedge .eq. 1) call write_wedge_positions_2D
       if (IBC .eq. 1) call write_NORMALS
       call write_precision
       if (i_msph .eq. 1) call write_MICROSPH

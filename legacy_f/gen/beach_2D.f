@@ -3,9 +3,9 @@ c     ------------------------------------------------------------------
 c     BEACH geometry block (spec deck-format.md 3.2, moving-boundaries.
 c     md 8.6): domain, spacing, flat length, slope, periodicity (none
 c     allowed), the wavemaker announcement (no left wall then), the
-c     container, obstacles, wavemakers, gates, the wedge and floating
-c     body questions (refused), and the two fills (flat region with
-c     beta = 0, inclined region with the slope).  Boundary pressures
+c     container, obstacles, wavemakers, gates, the sliding wedge
+c     (wedge_2D), the floating bodies (ask_object), the two fills
+c     (flat region with beta = 0, inclined region with the slope).  Boundary pressures
 c     are always corrected with the last fill (particle-generation.md
 c     6.2).
 c     ------------------------------------------------------------------
@@ -139,17 +139,26 @@ c --- C7 obstacles, C8 wavemakers, C9 gates
      &        ' Add another gate (1 = yes) ?', iopt_gate)
       end do
 
-c --- C10 sliding wedge, C11 floating bodies: not supported
+c --- C10 sliding wedge (deck-format.md 4.5), C11 floating bodies
       it = 'add sliding wedge'
       write(6,'(A)') ' Add a sliding (Raichlen) wedge (1 = yes) ?'
       call deck_read('I', trim(it))
       iopt_RaichlenWedge = dk_vi(1)
       write(6,*) iopt_RaichlenWedge
-      if (iopt_RaichlenWedge .eq. 1) call gen_fail(dk_ln(1),
-     &     trim(it), 'answer 1 is not supported by legacy_f (no '//
-     &     'sliding wedge); answer 0')
       call check_flag(iopt_RaichlenWedge, dk_ln(1), trim(it))
-      iopt_RaichlenWedge = 0
+      if (iopt_RaichlenWedge .eq. 1 .and. iopt_wm1 .eq. 1)
+     &     call gen_fail(dk_ln(1), trim(it), 'a wedge together with '//
+     &     'a wavemaker: the legacy generator stops (spec '//
+     &     'deck-format.md 3.2 C10, 8); answer 0 or remove the '//
+     &     'wavemaker')
+      if (iopt_RaichlenWedge .eq. 1 .and. tan_beta .le. 0.)
+     &     call gen_fail(dk_ln(1), trim(it), 'a wedge on a slope '//
+     &     'of 0 degrees: the legacy divides by tan(beta) = 0')
+      if (iopt_RaichlenWedge .eq. 1) then
+         call wedge_2D
+      else
+         iopt_RaichlenWedge = 0
+      endif
       nbfm = np
       call ask_object('add floating body',
      &     ' Add a floating body (1 = yes) ?', iopt_FB)

@@ -5,6 +5,8 @@ c     generation.md 5, moving-boundaries.md 8.3, 8.5); .true. drops
 c     the candidate and its BCC companion.
 c       * BEACH with a wavemaker: drop if x <= X_paddle(z) + dx/2 of
 c         the last wavemaker entered (a BOX makes no paddle test);
+c       * sliding wedge: drop if x1 - dx/4 <= x <= x2 + dx/4 and
+c         z <= z_top + dz/2 (the single helpers of wedge_2D);
 c       * floating bodies, in the body frame (rotated back by the body
 c         angle): square, about its centre: drop if |x'| < X/2 +
 c         0.99 dx and |z'| < Z/2 + 0.99 dz; Antifer, about the snapped
@@ -25,6 +27,13 @@ c     ------------------------------------------------------------------
       if (i_geometry .eq. 2 .and. iopt_wm1 .eq. 1 .and. nwm .gt. 0)
      &     then
          if (.not. (x .gt. paddle_x_2D(nwm, z) + dx/2.)) then
+            fill_exclude_2D = .true.
+            return
+         endif
+      endif
+      if (iopt_RaichlenWedge .eq. 1) then
+         if (x .ge. wd_x1 - dx/4. .and. x .le. wd_x2 + dx/4. .and.
+     &       z .le. wd_zt + dz/2.) then
             fill_exclude_2D = .true.
             return
          endif
