@@ -37,7 +37,8 @@ for f in generator/G12_box_two_walls_two_gates_obstacle \
   fi
 done
 
-# ---- refusals (bad decks built from the G11 BEACH deck, the G12 BOX deck)
+# ---- refusals (bad decks built from the G11 BEACH deck, the G12 BOX deck;
+# the wedge and floating-body refusals are in test_generator_bodies.sh)
 G11=$REF/generator/G11_beach_left_panel_trapezoid_gate/deck.txt
 G12=$REF/generator/G12_box_two_walls_two_gates_obstacle/deck.txt
 # setline DECK N TEXT: DECK with the answer part of line N replaced
@@ -60,10 +61,8 @@ awk 'NR==29 { print "1"; print "2"; print "0.6,0.0"; print "0.62,0.02";
               print "0.8,0.0"; print "0.82,0.02"; print "0.84,0.02";
               print "0.86,0.0"; print "0"; next } { print }' "$G11" > "$TMP/deck.txt"
 refuse third_trapezoid 36 "obstacle shape"
-setline "$G11" 36 1 > "$TMP/deck.txt";  refuse sliding_wedge 36 "add sliding wedge"
 setline "$G11" 44 1 > "$TMP/deck.txt";  refuse solitary_wave 44 "add solitary wave"
 setline "$G11" 21 1,0,0 > "$TMP/deck.txt";  refuse beach_x_periodic 21 "periodicity flags"
-setline "$G11" 37 1 > "$TMP/deck.txt";  refuse beach_floating_body 37 "add floating body"
 setline "$G11" 24 3 > "$TMP/deck.txt";  refuse obstacle_shape_3 24 "obstacle shape"
 # W4 without its motion file in the run folder (line 32 names it)
 cp "$REF/W4_beach_trapezoid_prescribed_paddle_symplectic/deck.txt" "$TMP/deck.txt"

@@ -7,6 +7,7 @@ c     Micro-SPH legacy_f scope stop the generator (docs/decks.md).
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
       character*64 it
+      integer ln
 
 c --- the optional Micro-SPH block before the legacy answers
       call msph_block
@@ -327,15 +328,44 @@ c --- Q22 Riemann solver
       call deck_read('I', trim(it))
       iRiemannSolver = dk_vi(1)
       write(6,*) iRiemannSolver
-      if (iRiemannSolver .eq. 1 .or. iRiemannSolver .eq. 2)
-     &     call gen_fail(dk_ln(1), trim(it), 'answer '//
-     &     trim(fmt_int(iRiemannSolver))//' is not supported by '//
-     &     'legacy_f (only 0 = none)')
-      if (iRiemannSolver .ne. 0) call gen_fail(dk_ln(1), trim(it),
+      if (iRiemannSolver .lt. 0 .or. iRiemannSolver .gt. 2)
+     &     call gen_fail(dk_ln(1), trim(it),
      &     'answer '//trim(fmt_int(iRiemannSolver))//
      &     ' is not one of 0, 1, 2')
       iTVD = 0
       beta_lim = 0.
+      if (iRiemannSolver .gt. 0) then
+c ---    the checks after Q22 (deck-format.md 2), made before Q22a
+c        here: artificial viscosity stops; the conservative
+c        formulation with SPS, Verlet or Beeman stops the legacy
+c        makefile writer after INDAT and IPART: refused before any
+c        file.  Then Q22a; a density filter is switched off (its
+c        period stays in INDAT)
+         ln = dk_ln(1)
+         if (i_viscos .eq. 1) call gen_fail(ln, 'Riemann solver',
+     &        'a Riemann solver with artificial viscosity (answer 1 '//
+     &        'of the viscosity question): legacy stop')
+         if (iRiemannSolver .eq. 1 .and. i_viscos .eq. 3)
+     &        call gen_fail(ln, 'Riemann solver', 'the conservative '//
+     &        'formulation with laminar + SPS viscosity: the legacy '//
+     &        'makefile writer stops (after INDAT and IPART)')
+         if (iRiemannSolver .eq. 1 .and. i_algorithm .ne. 1 .and.
+     &        i_algorithm .ne. 3) call gen_fail(ln, 'Riemann solver',
+     &        'the conservative formulation with Verlet or Beeman: '//
+     &        'the legacy makefile writer stops (after INDAT and '//
+     &        'IPART)')
+         it = 'TVD flag, limiter beta_lim'
+         write(6,'(A)') ' TVD (1 = yes), slope limiter beta_lim ?'
+         call deck_read('IR', trim(it))
+         iTVD = dk_vi(1)
+         beta_lim = dk_vr(2)
+         write(6,*) iTVD, beta_lim
+         if (i_densityFilter .gt. 0) then
+            write(6,'(A)') ' WARNING: the density filter is switched'//
+     &           ' off with a Riemann solver'
+            i_densityFilter = 0
+         endif
+      endif
 
 c --- Q23 compiler (only validated), Q24 position precision
       it = 'compiler'

@@ -15,7 +15,10 @@ setline 2 5.0 > "$TMP/deck.txt";                       check decimal_in_integer 
 setline 26 2.0 > "$TMP/deck.txt";                      check decimal_in_integer2 26 "initial fluid configuration"
 setline 3 4 > "$TMP/deck.txt";                         check beeman 3 "time-stepping scheme"
 setline 3 7 > "$TMP/deck.txt";                         check scheme_7 3 "time-stepping scheme"
-setline 25 1 > "$TMP/deck.txt";                        check floating_body 25 "add floating body"
+# a floating body of type 3 (tetrapod, not coded in SPHysics): the type is
+# the line inserted after line 25 (spec deck-format.md 4.6)
+setline 25 1 | awk 'NR==25 { print; print "3        floating body type"; next } { print }' \
+    > "$TMP/deck.txt";                                 check floating_body_type3 26 "floating body type"
 setline 15 3 > "$TMP/deck.txt";                        check geometry_3 15 "geometry"
 setline 18 -0.03,0.03 > "$TMP/deck.txt";               check negative_dx 18 "particle spacing"
 setline 17 4.0,0 > "$TMP/deck.txt";                    check zero_box 17 "box size"
