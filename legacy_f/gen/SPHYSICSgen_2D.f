@@ -28,6 +28,7 @@ c     ------------------------------------------------------------------
       call timestep_checks_2D
       call check_position_2D
       call notes_objects_2D
+      call notes_bodies_2D
       if (IBC .eq. 1) call links_default_2D
       if (IBC .eq. 1) call normals_2D
 

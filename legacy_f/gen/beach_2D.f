@@ -202,4 +202,12 @@ c --- C14 solitary wave: refused (spec deck-format.md 4.9)
       write(6,*) ' np = ', np, ' (fluid ', np-nb, ')'
       if (np .eq. nb) write(6,'(A)') ' WARNING: no fluid particle'//
      &     ' was created'
+c     the last top-face link of a Monaghan wedge names the particle
+c     created after it (wedge_2D): there must be one
+      if (IBC .eq. 1 .and. iopt_RaichlenWedge .eq. 1 .and.
+     &     np .eq. wd_i2) call gen_fail(ln_dxdz,
+     &     'domain size and particle spacing', 'a Monaghan wedge '//
+     &     'with no particle after it: its last top-face link would '//
+     &     'name particle '//trim(fmt_int(np+1))//', which does not '//
+     &     'exist (spec particle-generation.md 4)')
       end

@@ -2,7 +2,7 @@
 c     ------------------------------------------------------------------
 c     BOX geometry block (spec deck-format.md 3.1): box size, spacing,
 c     floor inclination, periodicity, the object questions (walls,
-c     obstacles, wavemakers, gates; no floating bodies in legacy_f),
+c     obstacles, wavemakers, gates, floating bodies: ask_object),
 c     the container boundaries (with the Micro-SPH ceiling and
 c     cylinders, docs/microsph.md) and the initial
 c     fluid configuration (deck-format.md 4.7).
@@ -98,7 +98,7 @@ c --- container boundaries, then the Micro-SPH ceiling and cylinders
       call boundary_cylinder_2D
 
 c --- B5 .. B9 objects (moving-boundaries.md 8): walls, obstacles,
-c     wavemakers, gates; floating bodies stay refused
+c     wavemakers, gates, floating bodies (deck-format.md 4.6)
       tan_fill = tan_beta
       call ask_flag('add interior wall',
      &     ' Add an interior wall (1 = yes) ?', iopt_wall)
