@@ -52,7 +52,6 @@ c --- right side, downwards
 c --- bottom, to the left
       ia = np + 1
       nbot = nint((x - xmin)/dx) + 1
-      write(6,*) ' DEBUG antifer bottom ', (x - xmin)/dx, x, xmin
       x = real(x + dx, 4)
       do j = 1, nbot
          x = real(x - dx, 4)

@@ -17,7 +17,7 @@ c     ------------------------------------------------------------------
       integer itype, k, ln
       real bx, bz, top, sw, xBL, zBL, sx, sz, U, W, ang, Om, fric
       real rho_b, xm, th, ct, st, r, topl, bot, hgt, zG, xmin, zmin
-      integer ib1, ib2, it1, it2, k1, k2, i0
+      integer ib1, ib2, it1, it2, k1, k2, i0, lnd
 
       k = nfb + 1
       it = 'floating body type'
@@ -68,6 +68,7 @@ c     ------------------------------------------------------------------
      &        trim(it), 'top length '//trim(fmt_real(top))//
      &        ' must lie in (0, bottom length]')
       endif
+      lnd = dk_ln(1)
       if (bx .le. 0.) call gen_fail(dk_ln(1), trim(it), 'the '//
      &     'sizes must be > 0 (the solver divides by the mass and '//
      &     'the inertia)')
@@ -158,7 +159,7 @@ c ---    Antifer: sizes and corner snapped to the grid (deck-format 5)
          it2 = nint((xBL + bx - r*bx)/dx)
          k1 = nint(zBL/dz)
          k2 = nint((zBL + bz)/dz)
-         if (k2 .le. k1) call gen_fail(dk_lineno, 'Antifer '//
+         if (k2 .le. k1) call gen_fail(lnd, 'Antifer '//
      &        'bottom length, top length, height', 'the height '//
      &        'snaps to 0 spacings (nint of the corner and top '//
      &        'over dz): the legacy slope step divides by 0')
