@@ -66,26 +66,31 @@ if [ -n "$bad" ]; then fail "$label: generator files differ:$bad"; exit 0; fi
 if [ $solver_ref = 0 ] || [ "${GEN_ONLY:-0}" = 1 ]; then
   pass "$label (generator files identical)"; exit 0
 fi
+# solver_refused LOG STAGE: the solver failed; a folder whose generator
+# part is supported but whose solver part is not yet (pending_refs.tsv)
+# passes when the solver stopped cleanly, naming the file and the reason,
+# before writing any solver file (also in stage 1 of a two-stage folder)
+solver_refused() {
+  local log=$1 stage=$2 pend msg wrote
+  pend=$(awk -F'\t' -v f="$rel" '$1 == f {print "issue " $2 ": " $3}' "$REPO/tests/tools/pending_refs.tsv")
+  msg=$(grep -m1 -E ': .*line [0-9]+|not supported' "$w/$log" || tail -1 "$w/$log")
+  wrote=$(cd "$w" && ls PART_* EPART DT ENERGY 2>/dev/null)
+  if [ -z "$pend" ]; then fail "$label: solver ${stage}failed: $(tail -1 "$w/$log")"
+  elif [ -n "$wrote" ]; then fail "$label: the solver refused but wrote: $(echo $wrote)"
+  elif ! grep -qE 'not supported|line [0-9]+' <<< "$msg"; then fail "$label: the solver stopped without a reason: $msg"
+  else pass "$label: generator files identical; solver ${stage}not supported yet ($pend), refused cleanly: $msg"; fi
+}
 start=$(date +%s)
 if [ -f "$r/INDAT.stage1" ]; then
   cp "$r/INDAT.stage1" "$w/INDAT"; chmod u+w "$w/INDAT"
-  (cd "$w" && $SOLVE > solve1.log 2>&1) || { fail "$label: solver stage 1 failed: $(tail -1 "$w/solve1.log")"; exit 0; }
+  (cd "$w" && $SOLVE > solve1.log 2>&1) || { solver_refused solve1.log "stage 1 "; exit 0; }
   # stage 2: INDAT.stage2 where the folder keeps one (W12: start option 3,
   # which appends to DT), else the folder's INDAT (V3_restart)
   if [ -f "$r/INDAT.stage2" ]; then cp "$r/INDAT.stage2" "$w/INDAT"; else cp "$r/INDAT" "$w/INDAT"; fi
   chmod u+w "$w/INDAT"
 fi
 if ! (cd "$w" && $SOLVE > solve.log 2>&1); then
-  # a folder whose generator part is supported but whose solver part is
-  # not yet (pending_refs.tsv): the solver must stop cleanly, naming the
-  # file and the reason, before writing any solver file
-  pend=$(awk -F'\t' -v f="$rel" '$1 == f {print "issue " $2 ": " $3}' "$REPO/tests/tools/pending_refs.tsv")
-  msg=$(grep -m1 -E ': .*line [0-9]+|not supported' "$w/solve.log" || tail -1 "$w/solve.log")
-  wrote=$(cd "$w" && ls PART_* EPART DT ENERGY 2>/dev/null)
-  if [ -z "$pend" ]; then fail "$label: solver failed: $(tail -1 "$w/solve.log")"
-  elif [ -n "$wrote" ]; then fail "$label: the solver refused but wrote: $(echo $wrote)"
-  elif ! grep -qE 'not supported|line [0-9]+' <<< "$msg"; then fail "$label: the solver stopped without a reason: $msg"
-  else pass "$label: generator files identical; solver not supported yet ($pend), refused cleanly: $msg"; fi
+  solver_refused solve.log ""
   exit 0
 fi
 files=$(cd "$r" && ls $SOLVER_FILES_GLOB 2>/dev/null)
