@@ -3,12 +3,12 @@
 # generator part; spec deck-format.md 4.5, 4.6, 5; particle-generation.md
 # 4, 5, 6.2; file-formats.md 2.6, 2.7, 2.9).
 #  1. byte identity of every generator file of the body and wedge
-#     reference folders (check_ref_folder.sh, GEN_ONLY=1); G17 and G19
-#     (Antifer) without line 5 of Floating_Bodies.txt, the inertia,
-#     which is an open question (docs/fidelity.md, issue 13 section);
+#     reference folders (check_ref_folder.sh, GEN_ONLY=1);
 #  2. the refusals: body types 3 and 4 (G21, G22: the legacy stops after
 #     writing the small side files; here non-zero, the deck line named,
-#     no file), another type, a 41st body, a wedge with a wavemaker;
+#     no file), another type, type 2 (Antifer: G17, G19; its inertia is
+#     an open question, docs/fidelity.md issue 13), a 41st body, a wedge
+#     with a wavemaker;
 #  3. the rigid-body velocities of the body particles follow the
 #     generator's anticlockwise Omega (u = U - Omega (z - Z_c),
 #     w = W + Omega (x - X_c)), the clockwise reading does not, and a
@@ -42,18 +42,6 @@ for f in generator/G18_three_squares_monaghan_angles \
     *) fail "bodies ${f#generator/}: $out" ;;
   esac
 done
-# the Antifer folders: every file, Floating_Bodies.txt without its line 5
-for f in G17_antifer_dalrymple_bcc_rotated G19_antifer_monaghan_bcc_correctp; do
-  r=$REF/generator/$f; w=$TMP/$f; mkdir -p "$w"
-  (cd "$w" && "$GEN" < "$r/deck.txt" > gen.log 2>&1) || { fail "bodies $f: generator failed: $(tail -1 "$w/gen.log")"; continue; }
-  bad=$(cmp_files "$r" "$w" INDAT IPART matlabin gate obstacle wavemaker Tsunami_Landslide.txt NORMALS.init)
-  if ! cmp -s <(sed 5d "$r/Floating_Bodies.txt") <(sed 5d "$w/Floating_Bodies.txt"); then bad="$bad Floating_Bodies.txt"; fi
-  if [ -n "$bad" ]; then fail "bodies $f: files differ:$bad"
-  else pass "bodies $f: generator files identical (Floating_Bodies.txt without the inertia line)"; fi
-  if cmp -s "$r/Floating_Bodies.txt" "$w/Floating_Bodies.txt"; then pass "bodies $f: Antifer inertia identical"
-  else skip "bodies $f: Antifer inertia $(sed -n 5p "$w/Floating_Bodies.txt" | tr -d ' '), the reference $(sed -n 5p "$r/Floating_Bodies.txt" | tr -d ' ') (open question, docs/fidelity.md)"; fi
-done
-
 # ---- 2. refusals: non-zero, the deck line and item named, no file
 # refuse NAME LINE ITEM [TEXT]: $TMP/deck.txt must be refused so
 refuse() {
@@ -90,11 +78,10 @@ awk 'NR==22 { sub(/^[^ \t]*/, "1") }
               print "0.0  twavemaker"; print "1  Nfreq"; print "0.05  A"; print "1.0  T";
               print "0.0  phase"; print "0.0  t_w"; print "0  another wavemaker" }' "$W7" > "$TMP/deck.txt"
 refuse wedge_with_wavemaker 35 "add sliding wedge" "together with a wavemaker"
-# an Antifer body whose height snaps to no spacing: G19 with height 0.005
-# (line 26)
-awk 'NR==26 { sub(/^[^ \t]*/, "0.24,0.1,0.005") } { print }' \
-  "$REF/generator/G19_antifer_monaghan_bcc_correctp/deck.txt" > "$TMP/deck.txt"
-refuse antifer_flat 26 "Antifer bottom length, top length, height" "snaps to 0 spacings"
+for f in G17_antifer_dalrymple_bcc_rotated G19_antifer_monaghan_bcc_correctp; do
+  cp "$REF/generator/$f/deck.txt" "$TMP/deck.txt"
+  refuse "${f%%_*}_antifer" 25 "floating body type" "body type 2 (Antifer) is not supported yet"
+done
 
 # ---- 3. anticlockwise body velocities and the Omega note (G18: body 2
 # has Omega = -1.5, U, W = 0.2, 0.1, angle -30)
