@@ -5,7 +5,7 @@
 # decks that exercise its module (inputs/short, see MAP below), with the
 # debugging dumps of steps 1 and 10 switched on, and every output file is
 # compared with legacy_f's (cmp).  A deck named W<n> (the moving-boundary
-# folders W1-W4 of ../shared/sphysics-ref, issue 12) is a run folder made
+# folders W1-W7 of ../shared/sphysics-ref, issues 12, 13) is a run folder made
 # from the reference's generator files, and the hybrid's solver files are
 # compared with the reference's (which legacy_f reproduces byte for byte,
 # tests/test_moving_boundaries.sh).  HYBRID_ONLY="mod ..." checks only
@@ -68,10 +68,10 @@ declare -A MAP=(
   [fcurv_function]="s10 s11" [cohesion_function]="s10 s11" [coh_cal_celij]="s10 s11"
   [coh_cal_selfij]="s10 s11" [adhesion_kernel]="s10 s11" [pair_viscosity_2d]="s10 s11"
   [poute_microsph_2d]="s10 s11"
-  [forces_2d]="s04 s05 s10" [cell_pairs_2d]="s04 s05 s10" [celij_2d]="s04 s05 s10"
+  [forces_2d]="s04 s05 s10" [cell_pairs_2d]="s04 s05 s10" [celij_2d]="s04 s05 s10 s12"
   [self_2d]="s04 s05 s10 s13" [variable_time_step_2d]="s04 s05 s10 W5 W6"
   [movingobjects_2d]="W1 W3 W5 W7" [movinggate_2d]="W1" [movingpaddle_2d]="W2 W3 W4"
-  [read_objects_2d]="s04 W4 W7"
+  [read_objects_2d]="s04 W4 W7" [ac_2d]="s04 s05 s12"
   [read_bodies_2d]="s12 s13 W6" [read_wedge_2d]="s14 W7" [movingwedge_2d]="s14 W7"
   [celij_bc_dalrymple_floatingbodies_2d]="s12 W5" [self_bc_dalrymple_floatingbodies_2d]="s12 W5"
   [celij_bc_monaghan_floatingbodies_2d]="s13 W6" [self_bc_monaghan_floatingbodies_2d]="s13 W6"
@@ -120,5 +120,5 @@ fi
   for m in $mods; do echo "$m ${MAP[$m]:-s04 s05}"; done |
     xargs -P 2 -L 1 bash -c 'check_hybrid "$0" "$0" "${*}"'
 run_refs $(for d in inputs/short/*.txt; do basename "$d" | cut -d_ -f1; done)
-all_decks="$(for d in inputs/short/*.txt; do basename "$d" | cut -d_ -f1; done | tr '\n' ' ')W1 W2 W3 W4"
+all_decks="$(for d in inputs/short/*.txt; do basename "$d" | cut -d_ -f1; done | tr '\n' ' ')W1 W2 W3 W4 W5 W6 W7"
 check_hybrid all "$mods" "$all_decks"
