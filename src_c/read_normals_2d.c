@@ -2,9 +2,12 @@
  * normal, index, rank, previous and next neighbour, position; only the
  * links are kept, the normals are recomputed by updatenormals_2d (spec
  * file-formats.md 2.3, algorithm.md 2 item 7; twin of
- * legacy_f/read_normals_2D.f). */
+ * legacy_f/read_normals_2D.f).  A link to a fluid particle (nb+1..np: the
+ * generator's Monaghan wedge top face, particle-generation.md 4) is kept,
+ * as the legacy does, with a note: line. */
 #include "read_normals_2d.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "list_directed.h"
@@ -22,6 +25,7 @@ int read_normals_2d(struct sph_state *s)
     ld_reader rd;
     ld_init(&rd, text, size, f);
     int st = MSPH_OK;
+    int nfl = 0, ifl = 0;
     for (int i = 1; i <= s->ii->nb; i++) {
         if (rd.next >= rd.size) {
             st = msph_error_set(e, MSPH_EINPUT, f, i, "boundary particle",
@@ -41,14 +45,25 @@ int read_normals_2d(struct sph_state *s)
             break;
         }
         int prv = rd.vi[4], nxt = rd.vi[5];
-        if (prv < 1 || prv > s->ii->nb || nxt < 1 || nxt > s->ii->nb) {
+        if (prv < 1 || prv > s->ii->np || nxt < 1 || nxt > s->ii->np) {
             st = msph_error_set(e, MSPH_EINPUT, f, line,
-                                "previous/next neighbour", "must lie in 1..nb");
+                                "previous/next neighbour", "must lie in 1..np");
             break;
+        }
+        if (prv > s->ii->nb || nxt > s->ii->nb) {
+            nfl++;
+            if (ifl == 0)
+                ifl = i;
         }
         s->iBP_prev[i] = prv;
         s->iBP_next[i] = nxt;
     }
     free(text);
+    if (st == MSPH_OK && nfl > 0)
+        printf("note: NORMALS.init: %d boundary particle(s) (the first: %d) "
+               "link to a fluid particle, whose position then enters their "
+               "normal (the Monaghan wedge's top-face links, "
+               "particle-generation.md 4)\n",
+               nfl, ifl);
     return st;
 }

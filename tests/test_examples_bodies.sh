@@ -47,8 +47,8 @@ for c in Case4 Case8; do
   bad=$(cmp_files "$w/$c.f" "$w/$c.c" $files)
   nparts=$(cd "$w/$c.f" && ls PART_* 2>/dev/null | wc -l)
   if [ -n "$bad" ]; then fail "$c: the solvers differ over the first steps:$bad"
-  elif [ "$nparts" -lt 2 ]; then fail "$c: the short run wrote $nparts PART files"
-  else pass "$c: legacy_f and msph solve write the same $(echo $files | wc -w) files over t = 0 .. 0.002 s"; fi
+  elif [ "$nparts" -lt 1 ] || [ ! -f "$w/$c.f/EPART" ]; then fail "$c: the short run wrote $nparts PART files"
+  else pass "$c: legacy_f and msph solve write the same $(echo $files | wc -w) files over t = 0 .. 0.002 s ($(grep -c . "$w/$c.f/DT") DT lines)"; fi
 done
 
 # msph run on the deck in its own folder: the motion table is taken from
@@ -57,7 +57,7 @@ mkdir -p "$w/user4"; cp "$EX/Case4"/* "$w/user4/"; chmod -R u+w "$w/user4"
 (cd "$w/user4" && "$BIN/msph" gen deck.txt > /dev/null 2>&1) || fail "Case4: msph gen in the deck's folder"
 # (the full run is 3 s of simulated time: here only that msph run gets past
 # the start-up with the motion table copied from beside the deck)
-OUT=$(cd "$w/user4" && timeout 20 "$BIN/msph" run deck.txt -o run --quiet 2>&1); rc=$?
+OUT=$(cd "$w/user4" && timeout 10 "$BIN/msph" run deck.txt -o run --quiet 2>&1); rc=$?
 if [ -f "$w/user4/run/Benchmark_4_run30.txt" ] && [ -f "$w/user4/run/PART_0001" ] &&
    cmp -s "$w/user4/run/Benchmark_4_run30.txt" "$EX/Case4/Benchmark_4_run30.txt"; then
   pass "Case4: msph run copies the motion table from beside the deck and runs (PART_0001 written)"
