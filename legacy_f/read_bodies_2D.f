@@ -19,6 +19,11 @@ c     Spec floating-bodies.md 1, 7, 10; file-formats.md 2.7, 3.6, 4.6.
       real r3(3), rx
       logical restart
 
+c     Riemann solvers with bodies: issue 14 (the conservative body
+c     variant) -- refused for both boundary treatments
+      if (iRiemannSolver .ne. 0) call error_2D('INDAT', 41,
+     &     'iRiemannSolver', 'Riemann solvers with floating bodies'//
+     &     ' are not supported')
       restart = itime .gt. 0
       if (restart) then
          fname = 'Floating_Bodies.RESTART'

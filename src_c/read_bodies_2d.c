@@ -70,6 +70,13 @@ static int read_block(struct sph_state *s, ld_reader *rd, int k)
 
 int read_bodies_2d(struct sph_state *s)
 {
+    /* Riemann solvers with bodies: issue 14 (the conservative body
+     * variant), refused for both boundary treatments */
+    if (s->ii->iRiemannSolver != 0)
+        return msph_error_set(&s->err, MSPH_ESCOPE, "INDAT", 41,
+                              "iRiemannSolver",
+                              "Riemann solvers with floating bodies are not "
+                              "supported");
     struct sph_bodies_i *fi = s->fi;
     struct sph_bodies_r *fr = s->fr;
     struct sph_indat_i *ii = s->ii;
@@ -137,5 +144,12 @@ int read_bodies_2d(struct sph_state *s)
                               "flag 1 but no body block");
     fr->upar_max = s->cr->cs0 * 1.e-4f;
     fr->oupar_max = 1.0f / fr->upar_max;
+    if (s->ii->IBC == 1 && s->ii->i_periodicOBs[0] == 1)
+        return msph_error_set(&s->err, MSPH_ESCOPE, "INDAT", 6,
+                              "i_periodicOBs(1)",
+                              "x-periodic floating bodies with repulsive "
+                              "boundaries are not supported (the wrapped "
+                              "normals of floating-bodies.md 5 step 13 are "
+                              "not described exactly)");
     return MSPH_OK;
 }

@@ -322,12 +322,6 @@ int read_objects_2d(struct sph_state *s)
         if (k == 2 && flag == 1 && (st = read_wedge_2d(s)) != MSPH_OK)
             return st;
         if (k == 3 && flag == 1) {
-            if (ii->iRiemannSolver != 0)
-                return msph_error_set(e, MSPH_ESCOPE, "INDAT", 41,
-                                      "iRiemannSolver",
-                                      "%d: Riemann solvers with floating "
-                                      "bodies are not supported",
-                                      ii->iRiemannSolver);
             if ((st = read_bodies_2d(s)) != MSPH_OK)
                 return st;
         }
