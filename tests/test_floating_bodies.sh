@@ -117,6 +117,19 @@ if [ -d "$r5" ]; then
   refused "body numbered 2 first" "$d" 'Floating_Bodies.txt line 3: body number: must be 1'
   d=$w/badrange; base "$d" "$r5"; sed -i '12s/.*/        2280/' "$d/Floating_Bodies.txt"
   refused "body beyond nb" "$d" 'Floating_Bodies.txt line 12: last particle of the body: '
+  # a Riemann solver with bodies (issue 14): refused for Dalrymple too,
+  # where the body-free legacy silently runs without it
+  d=$w/riemann2; base "$d" "$r5"; sed -i '41s/.*/           2/' "$d/INDAT"
+  refused "Riemann option 2 with Dalrymple bodies" "$d" 'INDAT line 41: iRiemannSolver: Riemann solvers with floating bodies are not supported'
+fi
+r6=$REF/W6_box_floating_two_bodies_monaghan
+if [ -d "$r6" ]; then
+  # x-periodic bodies with repulsive boundaries: their wrapped normals
+  # (floating-bodies.md 5 step 13) are not described exactly
+  d=$w/perimon; base "$d" "$r6"; sed -i '6s/.*/           1/' "$d/INDAT"
+  refused "x-periodic bodies with repulsive boundaries" "$d" 'INDAT line 6: i_periodicOBs\(1\): x-periodic floating bodies with repulsive boundaries are not supported'
+fi
+if [ -d "$r5" ]; then
 
   # ---- 3. Verlet: frozen bodies ----
   d=$w/verlet; base "$d" "$r5"
