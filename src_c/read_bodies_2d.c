@@ -10,6 +10,8 @@
  * file-formats.md 2.7, 3.6; twin of legacy_f/read_bodies_2D.f). */
 #include "read_bodies_2d.h"
 
+#include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "list_directed.h"
@@ -68,6 +70,71 @@ static int read_block(struct sph_state *s, ld_reader *rd, int k)
     return MSPH_OK;
 }
 
+/* the legacy behaviours of floating bodies that the run reproduces
+ * (floating-bodies.md 10), one note: line each, as legacy_f's
+ * read_bodies_2D prints them */
+static void body_notes(const struct sph_state *s, int restart)
+{
+    const struct sph_bodies_i *fi = s->fi;
+    const struct sph_indat_i *ii = s->ii;
+    if (ii->i_algorithm != 2) {
+        if (!restart)
+            printf("note: floating bodies: the bodies do not move in step 1 "
+                   "of a new run (floating-bodies.md 6, 10 item 1)\n");
+        printf("note: floating bodies: body particles are moved with their "
+               "own velocities, the bodies are not kept rigid "
+               "(floating-bodies.md 5, 10 item 10)\n");
+    } else {
+        printf("note: floating bodies: with Verlet the half step is never "
+               "set, the bodies stay frozen with their initial velocities "
+               "(floating-bodies.md 8, 10 item 8)\n");
+    }
+    int spin = 0;
+    for (int k = 1; k <= fi->num_FB; k++)
+        spin |= s->fr->FB_Omega[k] != 0.0f;
+    if (spin && !restart)
+        printf("note: floating bodies: the solver applies Omega clockwise, "
+               "the generator anticlockwise (floating-bodies.md 1, 5, 10 "
+               "item 2)\n");
+    if (ii->IBC == 2) {
+        printf("note: floating bodies: the body force mixes pressure forces "
+               "and per-unit-mass viscous terms (floating-bodies.md 3.2, 10 "
+               "item 3)\n");
+    } else {
+        printf("note: floating bodies: the wall force of floating-body "
+               "builds has the lattice factor and another rounding, also for "
+               "fluid-wall pairs (floating-bodies.md 4.3, 10 item 4)\n");
+        printf("note: floating bodies: fluid pairs use m_j in the XSPH of j "
+               "(neighbour visits) and T_j in the energy of i (self visits) "
+               "(floating-bodies.md 3.3, 10 item 5)\n");
+        printf("note: floating bodies: contact forces are scaled by the "
+               "partner's mass, friction per unit mass then by the partner's "
+               "mass (floating-bodies.md 4.4, 10 item 6)\n");
+        printf("note: floating bodies: without friction contacts X_nF, Z_nF "
+               "count gravity twice (floating-bodies.md 5 step 7, 10 item "
+               "7)\n");
+    }
+    /* pairs of (nearly) coincident particles of one body: the duplicated
+     * corners of square bodies */
+    int dup = 0;
+    float tol = 1.e-4f * s->ir->dx;
+    for (int k = 1; k <= fi->num_FB; k++)
+        for (int i = fi->nb_FB[k - 1] + 1; i <= fi->nb_FB[k]; i++)
+            for (int j = i + 1; j <= fi->nb_FB[k]; j++)
+                if (fabs(s->xp[i] - s->xp[j]) < tol &&
+                    fabs(s->zp[i] - s->zp[j]) < tol)
+                    dup = dup + 1;
+    if (dup > 0)
+        printf("note: floating bodies: %d duplicated corner particles of "
+               "square bodies (floating-bodies.md 10 item 12)\n",
+               dup);
+    if (restart)
+        printf("note: floating bodies: the restart takes the bodies from "
+               "Floating_Bodies.RESTART, last written with the final EPART, "
+               "and the particles from the last PART (floating-bodies.md 7, "
+               "10 item 13a)\n");
+}
+
 int read_bodies_2d(struct sph_state *s)
 {
     /* Riemann solvers with bodies: issue 14 (the conservative body
@@ -81,7 +148,8 @@ int read_bodies_2d(struct sph_state *s)
     struct sph_bodies_r *fr = s->fr;
     struct sph_indat_i *ii = s->ii;
     msph_error *e = &s->err;
-    int restart = ii->i_restartRun == 1 || ii->i_restartRun == 3;
+    /* a restart with a positive step counter (file-formats.md 4.6) */
+    int restart = s->si->itime > 0;
     const char *fname =
         restart ? "Floating_Bodies.RESTART" : "Floating_Bodies.txt";
     char *text;
@@ -151,5 +219,6 @@ int read_bodies_2d(struct sph_state *s)
                               "boundaries are not supported (the wrapped "
                               "normals of floating-bodies.md 5 step 13 are "
                               "not described exactly)");
+    body_notes(s, restart);
     return MSPH_OK;
 }

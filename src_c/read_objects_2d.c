@@ -187,90 +187,6 @@ static int read_wavemaker(struct sph_state *s, ld_reader *rd)
     return MSPH_OK;
 }
 
-/* number of particles of body k that (nearly) coincide with a later one
- * of the same body: the duplicated corners of square bodies */
-static int coincident(const struct sph_state *s, int k)
-{
-    int n = 0;
-    float tol = 1.e-3f * s->ir->dx;
-    for (int i = s->fi->nb_FB[k - 1] + 1; i <= s->fi->nb_FB[k]; i++)
-        for (int j = i + 1; j <= s->fi->nb_FB[k]; j++) {
-            xz_t dx = s->xp[i] - s->xp[j], dz = s->zp[i] - s->zp[j];
-            if (dx * dx + dz * dz < tol * tol) {
-                n = n + 1;
-                break;
-            }
-        }
-    return n;
-}
-
-/* the legacy behaviours of floating bodies and of the wedge that the run
- * reproduces (floating-bodies.md 10), one note: line each */
-static void body_notes(const struct sph_state *s)
-{
-    const struct sph_bodies_i *fi = s->fi;
-    const struct sph_indat_i *ii = s->ii;
-    if (fi->iopt_RaichlenWedge == 1)
-        printf("note: floating bodies: the wedge reads the fixed file "
-               "Benchmark_4_run30.txt of the run folder and keeps its last "
-               "velocity after the motion table ends (floating-bodies.md 10 "
-               "item 9)\n");
-    if (fi->num_FB == 0)
-        return;
-    int verlet = ii->i_algorithm == 2;
-    if (s->si->itime == 0 && !verlet)
-        printf("note: floating bodies: the bodies do not move in step 1 of "
-               "a new run (floating-bodies.md 10 item 1)\n");
-    int spin = 0, mu = 0, dup = 0;
-    for (int k = 1; k <= fi->num_FB; k++) {
-        spin |= s->fr->FB_Omega[k] != 0.0f;
-        mu |= s->fr->FB_mu[k] > 0.0f;
-        dup = dup + coincident(s, k);
-    }
-    if (spin)
-        printf("note: floating bodies: the solver applies Omega clockwise, "
-               "the generator's particle velocities are anticlockwise "
-               "(floating-bodies.md 10 item 2)\n");
-    if (ii->IBC == 2)
-        printf("note: floating bodies: the body force adds pressure forces "
-               "(x m_i) and per-unit-mass viscous terms (floating-bodies.md "
-               "10 item 3)\n");
-    if (ii->IBC == 1) {
-        printf("note: floating bodies: the wall force is scaled by the "
-               "lattice mass factor and rounded as A'.Q, also for fluid-wall "
-               "pairs (floating-bodies.md 10 item 4)\n");
-        printf("note: floating bodies: the XSPH sum of j uses m_j in "
-               "neighbour visits, the energy of i uses T_j in same-cell "
-               "visits (floating-bodies.md 10 item 5)\n");
-        if (mu || fi->num_FB > 1) {
-            printf("note: floating bodies: contact forces are scaled by the "
-                   "partner's mass, friction is added per unit mass and then "
-                   "scaled likewise (floating-bodies.md 10 item 6)\n");
-            printf("note: floating bodies: without friction contacts the "
-                   "non-friction force counts gravity twice "
-                   "(floating-bodies.md 10 item 7)\n");
-        }
-    }
-    if (verlet)
-        printf("note: floating bodies: Verlet never sets the half step of "
-               "the rigid-body update, the bodies stay frozen at their "
-               "initial positions and velocities (floating-bodies.md 10 item "
-               "8)\n");
-    else
-        printf("note: floating bodies: body particles move with their own "
-               "velocities, the bodies are not kept rigid "
-               "(floating-bodies.md 10 item 10)\n");
-    if (dup > 0)
-        printf("note: floating bodies: %d body particles duplicate a corner "
-               "of their body (floating-bodies.md 10 item 12)\n",
-               dup);
-    if (ii->i_restartRun == 1 || ii->i_restartRun == 3)
-        printf("note: floating bodies: the restart takes the body state of "
-               "Floating_Bodies.RESTART (the last output, possibly EPART) "
-               "with the particles of the last PART (floating-bodies.md 10 "
-               "item 13a)\n");
-}
-
 int read_objects_2d(struct sph_state *s)
 {
     static const char *files[4] = {"gate", "wavemaker", "Tsunami_Landslide.txt",
@@ -331,7 +247,6 @@ int read_objects_2d(struct sph_state *s)
         s->x_ini[i] = (float)s->xp[i];
         s->z_ini[i] = (float)s->zp[i];
     }
-    body_notes(s);
     /* moving-boundary particles that neither the gate nor the paddle moves
      * (a second gate or wavemaker) */
     int nmove = 0;

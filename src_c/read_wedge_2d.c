@@ -7,6 +7,7 @@
  * refused naming the file and nothing is created. */
 #include "read_wedge_2d.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "list_directed.h"
@@ -36,9 +37,10 @@ int read_wedge_2d(struct sph_state *s)
 
     if (ld_load_file(WEDGE_FILE, &text, &size, e) != MSPH_OK)
         return msph_error_set(e, MSPH_EIO, WEDGE_FILE, 0, NULL,
-                              "cannot open the wedge motion table, needed "
-                              "in the run folder when Tsunami_Landslide.txt "
-                              "line 1 is 1 (floating-bodies.md 9)");
+                              "cannot open the wedge motion table, which "
+                              "the sliding wedge (Tsunami_Landslide.txt line "
+                              "1 = 1) needs in the run folder under this "
+                              "name (floating-bodies.md 9)");
     ld_init(&rd, text, size, WEDGE_FILE);
     int n = 0;
     st = ld_read_int(&rd, "number of samples", &n, e);
@@ -56,5 +58,8 @@ int read_wedge_2d(struct sph_state *s)
     if (st != MSPH_OK)
         return st;
     fi->n_wedge = n;
+    printf("note: sliding wedge: it keeps its last velocities after the "
+           "motion table ends, and needs Benchmark_4_run30.txt in the run "
+           "folder (floating-bodies.md 9, 10 item 9)\n");
     return MSPH_OK;
 }

@@ -86,7 +86,7 @@ refused "x-periodic bodies with repulsive boundaries" "$w/perimon" '^msph: INDAT
 notes() { # NAME FOLDER WANTED-ITEMS: the floating-body notes name exactly these items
   local name=$1 d=$2 want=$3
   (cd "$d" && "$MSPH" solve > out.txt 2> err.txt) || { fail "$name: solve failed: $(head -1 "$d/err.txt")"; return; }
-  local got; got=$(grep '^note: floating bodies: ' "$d/out.txt" | sed 's/.*floating-bodies.md 10 item \([0-9a-z]*\))$/\1/' | tr '\n' ' ')
+  local got; got=$(grep -E '^note: (floating bodies|sliding wedge): ' "$d/out.txt" | sed 's/.* 10 item \([0-9a-z]*\))$/\1/' | sort -n | tr '\n' ' ')
   [ "$got" = "$want" ] && pass "$name: floating-body notes for items ${want:-none}" ||
     fail "$name: floating-body notes for items [$got], want [$want]"
 }
