@@ -129,7 +129,7 @@ res=$(awk '
     }
     print bad, cnt
   }' "$w/Floating_Bodies.txt" "$w/IPART")
-if [ "$res" = "0 28" ] && grep -q "note: floating bodies: the particle velocities take Omega anticlockwise.*floating-bodies.md 10 item 2" "$w/gen.log"; then
+if [ "$res" = "0 28" ] && grep -q "note: floating body [0-9]*: Omega = .* is applied anticlockwise.*floating-bodies.md 10 item 2" "$w/gen.log"; then
   pass "c_gen_bodies G18: body velocities u = U - Omega (z - Zc), w = W + Omega (x - Xc) (28 spinning particles), note on the Omega sign"
 else
   fail "c_gen_bodies G18: body velocities or the Omega note wrong (mismatches, spinning: $res)"
@@ -147,7 +147,7 @@ rows=$(awk -v a="$nbf" -v b="$nbfm" 'FNR == NR {if (FNR > a && FNR <= b) p[FNR -
 set -- $rows
 if [ "$1" -gt 0 ] && [ "$1" = "$3" ] && [ "$2" = 0 ] &&
    [ "$(tr -s ' \n' ' ' < "$w/Tsunami_Landslide.txt")" = " 1 0.466307670 " ] &&
-   grep -q "note: sliding wedge" "$w/gen.log"; then
+   grep -q "note: the solver moves the wedge with Benchmark_4_run30.txt" "$w/gen.log"; then
   pass "c_gen_bodies W7: Benchmark_4_initialPositions.dat = the $1 wedge particles nbf+1..nbfm of IPART; Tsunami_Landslide.txt 1, tan(beta)"
 else
   fail "c_gen_bodies W7: wedge files wrong (rows, mismatches, nbfm-nbf: $rows; Tsunami: $(tr '\n' ' ' < "$w/Tsunami_Landslide.txt"))"

@@ -66,6 +66,11 @@ void links_default_2d(struct gen_state *g);
  * behaviours (moving-boundaries.md 9 items 2, 3, 12) */
 void notes_objects_2d(struct gen_state *g);
 
+/* notes_bodies_2d.c: the log's note lines of the floating-body and wedge
+ * family's legacy behaviours (floating-bodies.md 10 items 2, 9, 12,
+ * deck-format.md 4.6, particle-generation.md 4) */
+void notes_bodies_2d(struct gen_state *g);
+
 /* link_chain_2d.c: Monaghan links of the open polyline ia..ie, idir = 1
  * forward, -1 backward */
 void link_chain_2d(struct gen_state *g, int ia, int ie, int idir);

@@ -9,34 +9,6 @@
 #include "gen_msg.h"
 #include "gen_particles.h"
 
-/* the notes of the floating bodies and the wedge */
-static void notes_bodies(struct gen_state *g)
-{
-    int k, spin = 0;
-    for (k = 0; k < g->nbody; k++)
-        if (g->bodies[k].om != 0.f)
-            spin = 1;
-    if (spin)
-        gen_log_a(g, " note: floating bodies: the particle velocities take "
-                     "Omega anticlockwise (u = U - Omega (z - Zc), w = W + "
-                     "Omega (x - Xc)), Floating_Bodies.txt keeps the deck's "
-                     "Omega, which the solver applies clockwise (spec "
-                     "floating-bodies.md 10 item 2)");
-    if (g->nbody > 0)
-        gen_log_a(g, " note: floating bodies: the corner particles are "
-                     "generated twice (spec floating-bodies.md 10 item 12)");
-    if (g->nbody > 21)
-        gen_log_printf(g,
-                       " note: %s floating bodies: the solver reads at most "
-                       "21 and stops at start-up (spec deck-format.md 4.6)",
-                       fmt_int(g->nbody).s);
-    if (g->iw2 >= g->iw1)
-        gen_log_a(g, " note: sliding wedge: its specific weight and width "
-                     "are not used; the solver needs the motion table "
-                     "Benchmark_4_run30.txt in the run folder (spec "
-                     "deck-format.md 4.5, floating-bodies.md 10 item 9)");
-}
-
 void notes_objects_2d(struct gen_state *g)
 {
     if (g->ngate > 1)
@@ -60,5 +32,4 @@ void notes_objects_2d(struct gen_state *g)
         gen_log_a(g, " note: Monaghan walls and gates get the legacy "
                      "default neighbour links: their normals point to one "
                      "side only (spec moving-boundaries.md 9 item 12)");
-    notes_bodies(g);
 }

@@ -23,6 +23,7 @@ static int gen_all(struct gen_state *g)
     timestep_checks_2d(g);
     GEN_TRY(check_position_2d(g));
     notes_objects_2d(g);
+    notes_bodies_2d(g);
     if (g->IBC == 1)
         links_default_2d(g);
     if (g->IBC == 1)
