@@ -360,17 +360,48 @@ int getdata_gen(struct gen_state *g)
     GEN_TRY(ld_read(rd, "I", it, e));
     g->iRiemannSolver = rd->vi[0];
     gen_log_list(g, "i", g->iRiemannSolver);
-    if (g->iRiemannSolver == 1 || g->iRiemannSolver == 2)
-        return gen_fail(g, MSPH_ESCOPE, rd->ln[0], it,
-                        "answer %s is not supported by legacy_f (only 0 = "
-                        "none)",
-                        fmt_int(g->iRiemannSolver).s);
-    if (g->iRiemannSolver != 0)
+    if (g->iRiemannSolver < 0 || g->iRiemannSolver > 2)
         return gen_fail(g, MSPH_EINPUT, rd->ln[0], it,
                         "answer %s is not one of 0, 1, 2",
                         fmt_int(g->iRiemannSolver).s);
     g->iTVD = 0;
     g->beta_lim = 0.f;
+    if (g->iRiemannSolver > 0) {
+        /* the checks after Q22 (deck-format.md 2, riemann-and-
+         * corrections.md 1-2), made before Q22a here: artificial
+         * viscosity stops; the conservative formulation with SPS, Verlet
+         * or Beeman stops the legacy makefile writer after INDAT and
+         * IPART: refused before any file.  Then Q22a; a density filter
+         * is switched off (its period stays in INDAT) */
+        int ln = rd->ln[0];
+        if (g->i_viscos == 1)
+            return gen_fail(g, MSPH_EINPUT, ln, "Riemann solver",
+                            "a Riemann solver with artificial viscosity "
+                            "(answer 1 of the viscosity question): legacy "
+                            "stop");
+        if (g->iRiemannSolver == 1 && g->i_viscos == 3)
+            return gen_fail(g, MSPH_EINPUT, ln, "Riemann solver",
+                            "the conservative formulation with laminar + "
+                            "SPS viscosity: the legacy makefile writer "
+                            "stops (after INDAT and IPART)");
+        if (g->iRiemannSolver == 1 && g->i_algorithm != 1 &&
+            g->i_algorithm != 3)
+            return gen_fail(g, MSPH_EINPUT, ln, "Riemann solver",
+                            "the conservative formulation with Verlet or "
+                            "Beeman: the legacy makefile writer stops "
+                            "(after INDAT and IPART)");
+        it = "TVD flag, limiter beta_lim";
+        gen_log_a(g, " TVD (1 = yes), slope limiter beta_lim ?");
+        GEN_TRY(ld_read(rd, "IR", it, e));
+        g->iTVD = rd->vi[0];
+        g->beta_lim = rd->vr[1];
+        gen_log_list(g, "ir", g->iTVD, (double)g->beta_lim);
+        if (g->i_densityFilter > 0) {
+            gen_log_a(g, " WARNING: the density filter is switched off "
+                         "with a Riemann solver");
+            g->i_densityFilter = 0;
+        }
+    }
 
     /* Q23 compiler (only validated), Q24 position precision */
     it = "compiler";
