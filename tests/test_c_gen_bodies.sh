@@ -43,7 +43,9 @@ done
 
 # refuse NAME LINE ITEM DECK [TEXT]: msph gen DECK in an empty folder must
 # exit 1 with one message "msph: DECK line LINE: ITEM..." (containing
-# TEXT) and write nothing
+# TEXT) and write nothing; and the message after "line LINE: " must be
+# word for word legacy_f's (SPHYSICSgen_2D on the same deck)
+FGEN=$BIN/SPHYSICSgen_2D
 refuse() {
   local name=$1 line=$2 item=$3 deck=$4 text=${5:-} run=$TMP/run_$1 rc msg why=""
   mkdir -p "$run"
@@ -54,6 +56,13 @@ refuse() {
   [ -z "$text" ] || grep -qF -- "$text" <<< "$msg" || why="$why no '$text' in the message;"
   [ "$(printf '%s\n' "$msg" | wc -l)" -eq 1 ] || why="$why not one line;"
   [ -z "$(ls "$run")" ] || why="$why files written: $(ls "$run" | tr '\n' ' ');"
+  if [ -x "$FGEN" ]; then
+    local frun=$TMP/frun_$1 fmsg
+    mkdir -p "$frun"
+    fmsg=$(cd "$frun" && "$FGEN" < "$deck" 2>&1 >/dev/null)
+    [ "${fmsg#*"line $line: "}" = "${msg#*"line $line: "}" ] ||
+      why="$why wording differs from legacy_f's [$fmsg];"
+  fi
   if [ -z "$why" ]; then pass "c_gen_bodies refuses $name -> ${msg#"msph: "}"
   else fail "c_gen_bodies refuses $name:$why $msg"; fi
 }
@@ -62,7 +71,7 @@ edit() { awk "$3" "$1" > "$2"; }
 
 # 2. Antifer: refused by default; with MSPH_GEN_ANTIFER=1 only I differs
 for c in G17_antifer_dalrymple_bcc_rotated G19_antifer_monaghan_bcc_correctp; do
-  refuse "$c" 25 "floating body 1 type" "$G/$c/deck.txt" "moment of inertia"
+  refuse "$c" 25 "floating body type" "$G/$c/deck.txt" "moment of inertia"
   w=$TMP/antifer_$c; mkdir -p "$w"
   (cd "$w" && MSPH_GEN_ANTIFER=1 "$MSPH" gen "$G/$c/deck.txt" > gen.log 2>&1)
   bad=$(cmp_files "$G/$c" "$w" ${GEN_FILES/Floating_Bodies.txt/})
@@ -75,18 +84,18 @@ for c in G17_antifer_dalrymple_bcc_rotated G19_antifer_monaghan_bcc_correctp; do
 done
 
 # 3. the legacy stops and bad answers
-refuse body_type_3 25 "floating body 1 type" "$G/G21_body_type3_stops/deck.txt" "Invalid Option / Not yet coded"
-refuse body_type_4 25 "floating body 1 type" "$G/G22_body_type4_stops/deck.txt" "write your own subroutine"
+refuse body_type_3 25 "floating body type" "$G/G21_body_type3_stops/deck.txt" "Invalid Option / Not yet coded"
+refuse body_type_4 25 "floating body type" "$G/G22_body_type4_stops/deck.txt" "write your own subroutine"
 edit "$REF/W2_beach_piston_obstacle_dalrymple_double/deck.txt" "$TMP/wedge_wm.txt" 'NR==42 {sub(/^[^ \t]*/, "1")} {print}'
 refuse wedge_with_wavemaker 42 "add sliding wedge" "$TMP/wedge_wm.txt" "together with a wavemaker"
 edit "$W7/deck.txt" "$TMP/wedge_flat.txt" 'NR==20 {sub(/^[^ \t]*/, "0.0")} {print}'
-refuse wedge_on_flat_beach 25 "add sliding wedge" "$TMP/wedge_flat.txt" "slope angle must be > 0"
+refuse wedge_on_flat_beach 25 "add sliding wedge" "$TMP/wedge_flat.txt" "slope of 0 degrees"
 edit "$W7/deck.txt" "$TMP/wedge_len0.txt" 'NR==28 {sub(/^[^ \t]*/, "0.0,0.3,0.4")} {print}'
-refuse wedge_length_0 28 "wedge length, height, width" "$TMP/wedge_len0.txt"
+refuse wedge_length_0 28 "wedge block length, height, width" "$TMP/wedge_len0.txt"
 edit "$W5/deck.txt" "$TMP/fb_dim0.txt" 'NR==27 {sub(/^[^ \t]*/, "0.3,0.0")} {print}'
-refuse body_height_0 27 "floating body 1 X, Z dimensions" "$TMP/fb_dim0.txt" "must be > 0"
+refuse body_height_0 27 "floating body X, Z dimensions" "$TMP/fb_dim0.txt" "must be > 0"
 edit "$W5/deck.txt" "$TMP/fb_sw0.txt" 'NR==28 {sub(/^[^ \t]*/, "0.0")} {print}'
-refuse body_specific_weight_0 28 "floating body 1 specific weight" "$TMP/fb_sw0.txt"
+refuse body_specific_weight_0 28 "floating body specific weight" "$TMP/fb_sw0.txt"
 # bodies 2..N: small squares in a row (body k at x = 0.05 + 0.035 k,
 # z = 0.1), 9 deck lines each from line 34; the last "another" answer
 # (line 34 + 9 (N - 1)) is 1
@@ -96,7 +105,7 @@ bodies() {
     print "0.0,0.0"; print "0.0"}; print "1  another floating body: one too many"; next} {print}' "$W5/deck.txt"
 }
 bodies 40 > "$TMP/fb41.txt"
-refuse body_41 385 "add another floating body" "$TMP/fb41.txt" "more than 40 bodies"
+refuse body_41 385 "add another floating body" "$TMP/fb41.txt" "more than 40 floating bodies"
 bodies 22 | awk 'NR==223 {sub(/^[^ \t]*/, "0")} {print}' > "$TMP/fb22.txt"
 w=$TMP/fb22; mkdir -p "$w"
 if (cd "$w" && "$MSPH" gen "$TMP/fb22.txt" > gen.log 2>&1) &&

@@ -26,14 +26,14 @@ int ask_object(struct gen_state *g, const char *item, const char *prompt,
                          " Add another floating body (1 = yes) ?", &j));
         if (j != 1)
             break;
-        if (n + 1 > GEN_NBODY_MAX)
+        if (g->nbody >= GEN_NBODY_MAX)
             return gen_fail(g, MSPH_EINPUT, g->rd.ln[0],
                             "add another floating body",
-                            "a floating body %s: the legacy generator "
-                            "stops at more than %s bodies (spec "
-                            "deck-format.md 4.6, 8); the solver takes at "
-                            "most 21",
-                            fmt_int(n + 1).s, fmt_int(GEN_NBODY_MAX).s);
+                            "a body number %s: the legacy generator "
+                            "stops for more than %s floating bodies (spec "
+                            "deck-format.md 4.6, 8)",
+                            fmt_int(GEN_NBODY_MAX + 1).s,
+                            fmt_int(GEN_NBODY_MAX).s);
     }
     return MSPH_OK;
 }

@@ -168,15 +168,17 @@ int beach_2d(struct gen_state *g)
     check_flag(g, g->iopt_RaichlenWedge, rd->ln[0], it);
     if (g->iopt_RaichlenWedge == 1 && g->iopt_wavemaker == 1)
         return gen_fail(g, MSPH_EINPUT, rd->ln[0], it,
-                        "a sliding wedge together with a wavemaker is a "
-                        "legacy stop (spec deck-format.md 3.2 C10, 8); "
-                        "answer 0 or drop the wavemaker");
+                        "a wedge together with a wavemaker: the legacy "
+                        "generator stops (spec deck-format.md 3.2 C10, 8); "
+                        "answer 0 or remove the wavemaker");
     if (g->iopt_RaichlenWedge == 1 && !(g->tan_beta > 0.f))
         return gen_fail(g, MSPH_EINPUT, rd->ln[0], it,
-                        "the wedge slides on the slope: the slope angle "
-                        "must be > 0 (the legacy divides by tan(beta))");
+                        "a wedge on a slope of 0 degrees: the legacy "
+                        "divides by tan(beta) = 0");
     if (g->iopt_RaichlenWedge == 1)
         GEN_TRY(wedge_2d(g));
+    else
+        g->iopt_RaichlenWedge = 0;
     g->nbfm = g->np;
     GEN_TRY(ask_object(g, "add floating body",
                        " Add a floating body (1 = yes) ?", &g->iopt_FB));

@@ -1,7 +1,9 @@
 /* floating_body_2d.c -- one floating-body sub-block of the deck
  * (legacy_f/gen/floating_body_2D.f; spec deck-format.md 4.6 for the
  * answers and the stops, 5 for density, M, I and the centre): body type
- * (1 square, 2 Antifer; 4 and 3/other are legacy stops, refused here),
+ * (1 square, 2 Antifer; 3, 4 and any other are legacy stops, refused
+ * here with the words of legacy_f; 2 refused as legacy_f does unless
+ * MSPH_GEN_ANTIFER=1),
  * sizes, specific weight, bottom-left corner, CoG shift, U, W, angle and
  * Omega, friction; then the particles (body_square_2d, body_antifer_2d,
  * particle-generation.md 4).  All single (REAL*4), every operation
@@ -55,110 +57,122 @@ int floating_body_2d(struct gen_state *g, int n)
 {
     char it[64];
     float v[3], dim[3], sw, cor[2], sh[2], uw[2], ao[2], fr;
-    float theta, cs, sn;
-    int itype, line, ltype, i0;
+    float theta, cs, sn, hgt;
+    int itype, line, ltype, ldim, i0;
     struct gen_body *b;
 
-    snprintf(it, sizeof it, "floating body %s type", fmt_int(n).s);
+    snprintf(it, sizeof it, "floating body type");
     gen_log_a(g, " Which type of floating object: (1) square, (2) Antifer, "
                  "(3) tetrapod ?");
     GEN_TRY(ld_read(&g->rd, "I", it, g->err));
     itype = g->rd.vi[0];
     ltype = g->rd.ln[0];
     gen_log_list(g, "i", itype);
+    if (itype == 3)
+        return gen_fail(g, MSPH_EINPUT, ltype, it,
+                        "body type 3 (tetrapod): not coded in SPHysics: "
+                        "the legacy generator prints \"Invalid Option / "
+                        "Not yet coded\" and stops (status 0) with only "
+                        "the small side files written, no INDAT or IPART "
+                        "(spec deck-format.md 4.6); refused here so that "
+                        "no partial run folder is left; answer 1 or 2");
     if (itype == 4)
         return gen_fail(g, MSPH_EINPUT, ltype, it,
-                        "type 4 is a legacy stop: SPHysics prints \"You "
-                        "will need to write your own subroutine for a new "
-                        "shape\" and ends with status 0 after writing only "
-                        "the small side files (no INDAT, IPART; spec "
-                        "deck-format.md 4.6); msph gen refuses and writes "
-                        "no file; answer 1 (square) or 2 (Antifer)");
+                        "body type 4 (a new shape): not coded in SPHysics: "
+                        "the legacy generator prints \"You will need to "
+                        "write your own subroutine for a new shape\" and "
+                        "stops (status 0) with only the small side files "
+                        "written, no INDAT or IPART (spec deck-format.md "
+                        "4.6); refused here so that no partial run folder "
+                        "is left; answer 1 or 2");
     if (itype != 1 && itype != 2)
         return gen_fail(g, MSPH_EINPUT, ltype, it,
-                        "type %s is a legacy stop: SPHysics prints "
-                        "\"Invalid Option / Not yet coded\" and ends with "
-                        "status 0 after writing only the small side files "
-                        "(no INDAT, IPART; spec deck-format.md 4.6); msph "
-                        "gen refuses and writes no file; answer 1 (square) "
-                        "or 2 (Antifer)",
+                        "body type %s is not a legacy option: the legacy "
+                        "generator prints \"Invalid Option / Not yet "
+                        "coded\" and stops with only the small side files "
+                        "written (spec deck-format.md 4.6); answer 1 "
+                        "(square) or 2 (Antifer)",
                         fmt_int(itype).s);
     /* the Antifer's moment of inertia: the formula of deck-format.md 5
      * does not give the legacy's value (G17: 1.50922859 against
      * 3.08613801; G19: 0.429935426 against 0.990758955), everything else
-     * of the body is reproduced; refused unless MSPH_GEN_ANTIFER=1 asks
-     * for that formula (a note on the log) */
+     * of the body is reproduced; refused as legacy_f does unless
+     * MSPH_GEN_ANTIFER=1 asks for that formula (a note on the log;
+     * docs/decks.md) */
     if (itype == 2 && !antifer_allowed())
         return gen_fail(g, MSPH_ESCOPE, ltype, it,
-                        "type 2 (Antifer) is not supported yet: the moment "
-                        "of inertia the legacy writes to "
-                        "Floating_Bodies.txt is not the one of spec "
-                        "deck-format.md 5 (reference G17: 3.08613801, the "
-                        "formula gives 1.50922859), so the solver would "
-                        "turn the body differently; MSPH_GEN_ANTIFER=1 "
-                        "generates it with the spec's formula");
+                        "body type 2 (Antifer) is not supported yet: its "
+                        "moment of inertia is not reproduced (the formula "
+                        "of spec deck-format.md 5 disagrees with the "
+                        "references G17, G19; docs/fidelity.md, issue 13); "
+                        "answer 1 (square)");
 
     if (itype == 1) {
-        snprintf(it, sizeof it, "floating body %s X, Z dimensions",
-                 fmt_int(n).s);
+        snprintf(it, sizeof it, "floating body X, Z dimensions");
         GEN_TRY(ask_reals(g, "RR", it, " Square: X and Z dimensions ?", dim,
                           &line));
         gen_log_list(g, "rr", (double)dim[0], (double)dim[1]);
-        if (!(dim[0] > 0.f && dim[1] > 0.f))
-            return gen_fail(g, MSPH_EINPUT, line, it,
-                            "the dimensions must be > 0 (the body's mass "
-                            "and inertia would be 0 and the solver divides "
-                            "by them)");
+        hgt = dim[1];
     } else {
-        snprintf(it, sizeof it, "floating body %s bottom, top, height",
-                 fmt_int(n).s);
+        snprintf(it, sizeof it, "Antifer bottom length, top length, height");
         GEN_TRY(ask_reals(g, "RRR", it,
                           " Antifer: bottom length, top length, height ?",
                           dim, &line));
         gen_log_list(g, "rrr", (double)dim[0], (double)dim[1],
                      (double)dim[2]);
-        if (!(dim[0] > 0.f && dim[2] > 0.f && dim[1] >= 0.f &&
-              dim[1] <= dim[0]))
-            return gen_fail(g, MSPH_EINPUT, line, it,
-                            "need bottom > 0, height > 0 and 0 <= top <= "
-                            "bottom");
+        hgt = dim[2];
+        if (dim[1] <= 0.f || dim[1] > dim[0])
+            return gen_fail(g, MSPH_EINPUT, g->rd.ln[1], it,
+                            "top length %s must lie in (0, bottom length]",
+                            fmt_real(dim[1]).s);
     }
-    if (fabs(dim[0] / g->dx) > 1.e6 || fabs(dim[itype == 1 ? 1 : 2] / g->dz) >
-                                           1.e6)
+    ldim = line;
+    if (dim[0] <= 0.f || hgt <= 0.f)
         return gen_fail(g, MSPH_EINPUT, line, it,
-                        "the body is more than 1e6 spacings long");
-    snprintf(it, sizeof it, "floating body %s specific weight", fmt_int(n).s);
+                        "the sizes must be > 0 (the solver divides by the "
+                        "mass and the inertia)");
+    snprintf(it, sizeof it, "floating body specific weight");
     GEN_TRY(ask_reals(g, "R", it, " Specific weight ?", v, &line));
     sw = v[0];
     gen_log_list(g, "r", (double)sw);
-    if (!(sw > 0.f))
+    if (sw <= 0.f)
         return gen_fail(g, MSPH_EINPUT, line, it,
-                        "the specific weight must be > 0 (a body of zero "
-                        "mass: the solver divides by M)");
-    snprintf(it, sizeof it, "floating body %s corner x, z", fmt_int(n).s);
+                        "answer %s must be > 0 (the solver divides by the "
+                        "body mass)",
+                        fmt_real(sw).s);
+    snprintf(it, sizeof it, "floating body bottom-left corner x, z");
     GEN_TRY(ask_reals(g, "RR", it, " Bottom-left corner x, z ?", cor,
                       &line));
     gen_log_list(g, "rr", (double)cor[0], (double)cor[1]);
-    if (fabs(cor[0] / g->dx) > 1.e6 || fabs(cor[1] / g->dz) > 1.e6)
+    if (fabs(cor[0] / g->dx) > 1.e6 || fabs(cor[1] / g->dz) > 1.e6 ||
+        (cor[0] + dim[0]) / g->dx > 1.e6 || (cor[1] + hgt) / g->dz > 1.e6)
         return gen_fail(g, MSPH_EINPUT, line, it,
                         "the body is more than 1e6 spacings away from the "
                         "origin");
-    snprintf(it, sizeof it, "floating body %s CoG shift", fmt_int(n).s);
+    snprintf(it, sizeof it, "floating body centre-of-gravity shift x, z");
     GEN_TRY(ask_reals(g, "RR", it, " Shift of the centre of gravity x, z ?",
                       sh, &line));
     gen_log_list(g, "rr", (double)sh[0], (double)sh[1]);
-    snprintf(it, sizeof it, "floating body %s U, W", fmt_int(n).s);
+    snprintf(it, sizeof it, "floating body initial U, W");
     GEN_TRY(ask_reals(g, "RR", it, " Initial velocity U, W ?", uw, &line));
     gen_log_list(g, "rr", (double)uw[0], (double)uw[1]);
-    snprintf(it, sizeof it, "floating body %s angle, Omega", fmt_int(n).s);
+    snprintf(it, sizeof it, "floating body initial angle, Omega");
     GEN_TRY(ask_reals(g, "RR", it,
                       " Initial angle (degrees) and angular rate Omega ?",
                       ao, &line));
     gen_log_list(g, "rr", (double)ao[0], (double)ao[1]);
-    snprintf(it, sizeof it, "floating body %s friction", fmt_int(n).s);
+    snprintf(it, sizeof it, "floating body friction coefficient");
     GEN_TRY(ask_reals(g, "R", it, " Friction coefficient ?", v, &line));
     fr = v[0];
     gen_log_list(g, "r", (double)fr);
+    /* the Antifer's height snapped to the grid (deck-format.md 5) */
+    if (itype == 2 &&
+        fort_nint_r8((cor[1] + hgt) / g->dz) <= fort_nint_r8(cor[1] / g->dz))
+        return gen_fail(g, MSPH_EINPUT, ldim,
+                        "Antifer bottom length, top length, height",
+                        "the height snaps to 0 spacings (nint of the corner "
+                        "and top over dz): the legacy slope step divides "
+                        "by 0");
 
     b = realloc(g->bodies, (size_t)(g->nbody + 1) * sizeof *b);
     if (b == NULL)
@@ -183,8 +197,7 @@ int floating_body_2d(struct gen_state *g, int n)
     b->cs = cs;
     b->sn = sn;
 
-    snprintf(g->gen_item, sizeof g->gen_item, "floating body %s",
-             fmt_int(n).s);
+    snprintf(g->gen_item, sizeof g->gen_item, "floating body");
     g->gen_line = ltype;
     i0 = g->np + 1;
     if (itype == 1) {

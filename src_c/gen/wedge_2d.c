@@ -44,7 +44,7 @@ int wedge_2d(struct gen_state *g)
     GEN_TRY(ld_read(rd, "R", it, g->err));
     sw = rd->vr[0];
     gen_log_list(g, "r", (double)sw);
-    it = "wedge length, height, width";
+    it = "wedge block length, height, width";
     gen_log_a(g, " Wedge: length, height, width ?");
     GEN_TRY(ld_read(rd, "RRR", it, g->err));
     wl = rd->vr[0];
@@ -53,7 +53,7 @@ int wedge_2d(struct gen_state *g)
     gen_log_list(g, "rrr", (double)wl, (double)wh, (double)ww);
     if (!(wl > 0.f && wh > 0.f))
         return gen_fail(g, MSPH_EINPUT, rd->ln[0], it,
-                        "the length and the height must be > 0");
+                        "the block length and height must be > 0");
     if (g->IBC == 1) {
         it = "wedge spacing dxW, dzW";
         gen_log_a(g, " Wedge: particle spacing dxW, dzW ?");
@@ -64,6 +64,10 @@ int wedge_2d(struct gen_state *g)
         if (!(dxW > 0.0 && dzW > 0.0))
             return gen_fail(g, MSPH_EINPUT, rd->ln[0], it,
                             "dxW and dzW must be > 0");
+        if (g->vlx / dxW > 1.e6 || g->vlz / dzW > 1.e6)
+            return gen_fail(g, MSPH_EINPUT, rd->ln[0], it,
+                            "the wedge spacing is far too small (more than "
+                            "1e6 points per side)");
     }
     /* the geometry, in single (particle-generation.md 4) */
     sb = g->tan_beta;
@@ -73,10 +77,13 @@ int wedge_2d(struct gen_state *g)
     x1 = xs - (wh - dtop) / sb;
     x2 = x1 + wl;
     z1 = (x1 - xb) * sb;
-    if (fabs(x2 / dxW) > 1.e6 || fabs(ztop / dzW) > 1.e6 ||
-        fabs(z1 / dzW) > 1.e6)
-        return gen_fail(g, MSPH_EINPUT, line, "add sliding wedge",
-                        "the wedge is more than 1e6 spacings long");
+    if (x1 < 0.f || x2 > g->vlx || z1 < 0.f || ztop > g->vlz)
+        return gen_fail(g, MSPH_EINPUT, line,
+                        "wedge block-top elevation above SWL",
+                        "the wedge x1 = %s .. x2 = %s, z1 = %s .. ztop = %s "
+                        "does not lie on the slope inside the domain",
+                        fmt_real(x1).s, fmt_real(x2).s, fmt_real(z1).s,
+                        fmt_real(ztop).s);
 
     snprintf(g->gen_item, sizeof g->gen_item, "sliding wedge");
     g->gen_line = line;
