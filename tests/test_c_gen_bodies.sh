@@ -4,8 +4,8 @@
 # particle-generation.md 4, 6.2; file-formats.md 2.6, 2.7, 2.9):
 #   - every generator file of the body and wedge reference folders is
 #     byte-identical (tests/tools/check_ref_folder.sh with msph);
-#   - Antifer bodies (G17, G19) are refused at the type line (the legacy's
-#     moment of inertia is not the spec's formula); with MSPH_GEN_ANTIFER=1
+#   - Antifer bodies (G17, G19) are generated, every byte the legacy's but
+#     the moment of inertia (the spec's formula, an open question); as
 #     every file is identical but line 5 of Floating_Bodies.txt (I);
 #   - the legacy stops (body type 3 and 4 as in G21, G22; a wedge with a
 #     wavemaker; a 41st body) and unusable answers are refused: exit status
@@ -69,17 +69,19 @@ refuse() {
 # edit SRC OUT AWK: OUT = SRC through the awk program
 edit() { awk "$3" "$1" > "$2"; }
 
-# 2. Antifer: refused by default; with MSPH_GEN_ANTIFER=1 only I differs
+# 2. Antifer: generated; every file identical to the legacy's but line 5
+# of Floating_Bodies.txt (its moment of inertia, an open spec question),
+# which differs, and a note: line says so
 for c in G17_antifer_dalrymple_bcc_rotated G19_antifer_monaghan_bcc_correctp; do
-  refuse "$c" 25 "floating body type" "$G/$c/deck.txt" "moment of inertia"
   w=$TMP/antifer_$c; mkdir -p "$w"
-  (cd "$w" && MSPH_GEN_ANTIFER=1 "$MSPH" gen "$G/$c/deck.txt" > gen.log 2>&1)
+  (cd "$w" && "$MSPH" gen "$G/$c/deck.txt" > gen.log 2>&1)
   bad=$(cmp_files "$G/$c" "$w" ${GEN_FILES/Floating_Bodies.txt/})
   fbd=$(diff <(sed 5d "$G/$c/Floating_Bodies.txt") <(sed 5d "$w/Floating_Bodies.txt" 2>/dev/null) > /dev/null || echo " Floating_Bodies.txt(but line 5)")
-  if [ -z "$bad$fbd" ] && grep -q "note: floating body 1 (Antifer)" "$w/gen.log"; then
-    pass "c_gen_bodies $c with MSPH_GEN_ANTIFER=1: layout, fill exclusion, M, centre identical (I: $(sed -n 5p "$w/Floating_Bodies.txt" | tr -d ' ') against $(sed -n 5p "$G/$c/Floating_Bodies.txt" | tr -d ' '))"
+  same5=$(cmp -s <(sed -n 5p "$G/$c/Floating_Bodies.txt") <(sed -n 5p "$w/Floating_Bodies.txt") && echo " line 5 no longer differs")
+  if [ -z "$bad$fbd$same5" ] && grep -q "note: floating body 1 (Antifer): its moment of inertia I = " "$w/gen.log"; then
+    pass "c_gen_bodies $c: layout, fill exclusion, M, centre identical, with the note on I ($(sed -n 5p "$w/Floating_Bodies.txt" | tr -d ' ') against the legacy's $(sed -n 5p "$G/$c/Floating_Bodies.txt" | tr -d ' '))"
   else
-    fail "c_gen_bodies $c with MSPH_GEN_ANTIFER=1: differ:$bad$fbd (or no note)"
+    fail "c_gen_bodies $c: differ:$bad$fbd$same5 (or no note)"
   fi
 done
 

@@ -6,9 +6,9 @@
 #     reference folders (check_ref_folder.sh, GEN_ONLY=1);
 #  2. the refusals: body types 3 and 4 (G21, G22: the legacy stops after
 #     writing the small side files; here non-zero, the deck line named,
-#     no file), another type, type 2 (Antifer: G17, G19; its inertia is
-#     an open question, docs/fidelity.md issue 13), a 41st body, a wedge
-#     with a wavemaker;
+#     no file), another type, a 41st body, a wedge with a wavemaker;
+#     type 2 (Antifer: G17, G19) generates every byte of the legacy but
+#     its inertia (an open question, docs/fidelity.md issue 13);
 #  3. the rigid-body velocities of the body particles follow the
 #     generator's anticlockwise Omega (u = U - Omega (z - Z_c),
 #     w = W + Omega (x - X_c)), the clockwise reading does not, and a
@@ -78,9 +78,17 @@ awk 'NR==22 { sub(/^[^ \t]*/, "1") }
               print "0.0  twavemaker"; print "1  Nfreq"; print "0.05  A"; print "1.0  T";
               print "0.0  phase"; print "0.0  t_w"; print "0  another wavemaker" }' "$W7" > "$TMP/deck.txt"
 refuse wedge_with_wavemaker 35 "add sliding wedge" "together with a wavemaker"
+# type 2 (Antifer) generates: every file as the legacy's but line 5 of
+# Floating_Bodies.txt (the moment of inertia), with its note: line
 for f in G17_antifer_dalrymple_bcc_rotated G19_antifer_monaghan_bcc_correctp; do
-  cp "$REF/generator/$f/deck.txt" "$TMP/deck.txt"
-  refuse "${f%%_*}_antifer" 25 "floating body type" "body type 2 (Antifer) is not supported yet"
+  w=$TMP/antifer_$f; mkdir -p "$w"
+  (cd "$w" && "$GEN" < "$REF/generator/$f/deck.txt" > gen.log 2>&1)
+  bad=$(cmp_files "$REF/generator/$f" "$w" ${GEN_FILES/Floating_Bodies.txt/})
+  cmp -s <(sed 5d "$REF/generator/$f/Floating_Bodies.txt") <(sed 5d "$w/Floating_Bodies.txt") || bad="$bad Floating_Bodies.txt(but line 5)"
+  cmp -s <(sed -n 5p "$REF/generator/$f/Floating_Bodies.txt") <(sed -n 5p "$w/Floating_Bodies.txt") && bad="$bad line-5-no-longer-differs"
+  grep -q "note: floating body 1 (Antifer): its moment of inertia I = " "$w/gen.log" || bad="$bad no-note"
+  [ -z "$bad" ] && pass "bodies ${f%%_*} Antifer: every file as the legacy's but I (line 5 of Floating_Bodies.txt), with its note" ||
+    fail "bodies ${f%%_*} Antifer:$bad"
 done
 
 # ---- 3. anticlockwise body velocities and the Omega note (G18: body 2

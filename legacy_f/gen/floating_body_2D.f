@@ -10,8 +10,9 @@ c     md 4) and keeps the record of Floating_Bodies.txt (file-formats.
 c     md 2.7).  All quantities single, as in the legacy.
 c     Types 3 and 4 (and any other) stop the legacy generator after it
 c     has written the small side files (exit status 0, G21, G22): here
-c     they are refused before any file is written.  Type 2 (Antifer) is
-c     refused too for now (its inertia, below).
+c     they are refused before any file is written.  Type 2 (Antifer):
+c     its moment of inertia follows deck-format.md 5, which is not the
+c     legacy's (a note, notes_bodies_2D; docs/fidelity.md).
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
       character*64 it
@@ -47,16 +48,6 @@ c     ------------------------------------------------------------------
      &     'Option / Not yet coded" and stops with only the small '//
      &     'side files written (spec deck-format.md 4.6); answer '//
      &     '1 (square) or 2 (Antifer)')
-c     The Antifer layout, its fill exclusion, mass and centre reproduce
-c     G17 and G19, its moment of inertia does not (docs/fidelity.md,
-c     issue 13): refused until that is settled, so that no wrong
-c     Floating_Bodies.txt is written
-      if (itype .eq. 2) call gen_fail(ln, trim(it), 'body type 2 '//
-     &     '(Antifer) is not supported yet: its moment of inertia is '//
-     &     'not reproduced (the formula of spec deck-format.md 5 '//
-     &     'disagrees with the references G17, G19; docs/fidelity.md'//
-     &     ', issue 13); answer 1 (square)')
-
       top = 0.
       if (itype .eq. 1) then
          it = 'floating body X, Z dimensions'

@@ -8,7 +8,8 @@ c     (item 2, when a body has Omega /= 0), the duplicated corner
 c     particles of every body (item 12), more bodies than the 21 the
 c     solver reads (deck-format.md 4.6), the wedge's motion file and
 c     its last velocity (item 9), and the Monaghan wedge's top-face
-c     links (particle-generation.md 4).  Called once every particle
+c     links (particle-generation.md 4); the moment of inertia of an
+c     Antifer body, which is not the legacy's.  Called once every particle
 c     is placed, before the files are written.
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
@@ -25,6 +26,16 @@ c     ------------------------------------------------------------------
      &     'w = W + Omega (x - X_c)) but the solver turns the body '//
      &     'clockwise '//
      &     'with the same number (spec floating-bodies.md 10 item 2)'
+      do k = 1, nfb
+         if (fb_type(k) .eq. 2) write(6,'(A)') ' note: floating '//
+     &        'body '//trim(fmt_int(k))//' (Antifer): its moment of '//
+     &        'inertia I = '//trim(fmt_real(fb_I(k)))//' (line 5 of '//
+     &        'its block in Floating_Bodies.txt) follows the formula '//
+     &        'of spec deck-format.md 5, which does not give the '//
+     &        'legacy''s value (G17: 3.08613801 where it gives '//
+     &        '1.50922847); every other number and particle is the '//
+     &        'legacy''s (docs/fidelity.md, issue 13)'
+      end do
       if (nfb .gt. 0) write(6,'(A)') ' note: every floating body '//
      &     'has its corner particles twice, the start corner only '//
      &     'nearly coincident (spec floating-bodies.md 10 item 12)'

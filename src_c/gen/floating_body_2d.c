@@ -2,8 +2,8 @@
  * (legacy_f/gen/floating_body_2D.f; spec deck-format.md 4.6 for the
  * answers and the stops, 5 for density, M, I and the centre): body type
  * (1 square, 2 Antifer; 3, 4 and any other are legacy stops, refused
- * here with the words of legacy_f; 2 refused as legacy_f does unless
- * MSPH_GEN_ANTIFER=1),
+ * here with the words of legacy_f; 2 with the moment of inertia of the
+ * spec's formula, not the legacy's: a note, notes_bodies_2d),
  * sizes, specific weight, bottom-left corner, CoG shift, U, W, angle and
  * Omega, friction; then the particles (body_square_2d, body_antifer_2d,
  * particle-generation.md 4).  All single (REAL*4), every operation
@@ -46,12 +46,6 @@ static void antifer_snap(const struct gen_state *g, float xbl, float zbl,
     *hs = (float)((k2 - k1) * g->dz);
 }
 
-/* 1 when the environment asks for Antifer bodies with the spec's inertia */
-static int antifer_allowed(void)
-{
-    const char *v = getenv("MSPH_GEN_ANTIFER");
-    return v != NULL && strcmp(v, "1") == 0;
-}
 
 int floating_body_2d(struct gen_state *g, int n)
 {
@@ -93,20 +87,6 @@ int floating_body_2d(struct gen_state *g, int n)
                         "written (spec deck-format.md 4.6); answer 1 "
                         "(square) or 2 (Antifer)",
                         fmt_int(itype).s);
-    /* the Antifer's moment of inertia: the formula of deck-format.md 5
-     * does not give the legacy's value (G17: 1.50922859 against
-     * 3.08613801; G19: 0.429935426 against 0.990758955), everything else
-     * of the body is reproduced; refused as legacy_f does unless
-     * MSPH_GEN_ANTIFER=1 asks for that formula (a note on the log;
-     * docs/decks.md) */
-    if (itype == 2 && !antifer_allowed())
-        return gen_fail(g, MSPH_ESCOPE, ltype, it,
-                        "body type 2 (Antifer) is not supported yet: its "
-                        "moment of inertia is not reproduced (the formula "
-                        "of spec deck-format.md 5 disagrees with the "
-                        "references G17, G19; docs/fidelity.md, issue 13); "
-                        "answer 1 (square)");
-
     if (itype == 1) {
         snprintf(it, sizeof it, "floating body X, Z dimensions");
         GEN_TRY(ask_reals(g, "RR", it, " Square: X and Z dimensions ?", dim,
@@ -222,11 +202,13 @@ int floating_body_2d(struct gen_state *g, int n)
         x0 = (float)(fort_nint_r8(cor[0] / g->dx) * g->dx);
         z0 = (float)(fort_nint_r8(cor[1] / g->dz) * g->dz);
         b->M = b->rho * 0.5f * H * (bb + a);
+        /* the powers as legacy_f's a**3 = (a a) a, a**4 = (a a)(a a) */
+        float a3 = (a * a) * a, a4 = (a * a) * (a * a);
+        float b3 = (bb * bb) * bb, b4 = (bb * bb) * (bb * bb);
         b->I = b->rho *
                (16.f * H * H * a * bb + 4.f * H * H * bb * bb +
-                4.f * H * H * a * a + 3.f * a * a * a * a +
-                6.f * a * a * bb * bb + 6.f * a * a * a * bb +
-                6.f * a * bb * bb * bb + 3.f * bb * bb * bb * bb) /
+                4.f * H * H * a * a + 3.f * a4 + 6.f * a * a * bb * bb +
+                6.f * a3 * bb + 6.f * a * b3 + 3.f * b4) /
                (144.f * (a + bb));
         b->I = b->I + b->M * (sh[0] * sh[0] + sh[1] * sh[1]);
         zG = H * (2.f * a + bb) / (3.f * (a + bb));
@@ -240,11 +222,6 @@ int floating_body_2d(struct gen_state *g, int n)
         b->r = 0.5f * (1.f - dim[1] / dim[0]);
         GEN_TRY(body_antifer_2d(g, b, cor[0], cor[1], dim[0], dim[1], dim[2],
                                 theta));
-        gen_log_printf(g,
-                       " note: floating body %s (Antifer): I = %s from the "
-                       "formula of spec deck-format.md 5, which does not "
-                       "reproduce the legacy's value (MSPH_GEN_ANTIFER=1)",
-                       fmt_int(n).s, fmt_real(b->I).s);
     }
     b->ilast = g->np;
     gen_log_list(g, "cicici", " floating body ", n, ": particles ", i0,

@@ -1,7 +1,8 @@
 /* notes_bodies_2d.c -- one note line on the log for each legacy
  * behaviour of the floating-body and wedge family that the generated
  * files contain (spec floating-bodies.md 10 items 2, 9, 12,
- * deck-format.md 4.6, particle-generation.md 4).  Called once every
+ * deck-format.md 4.6, particle-generation.md 4; the moment of inertia of
+ * an Antifer body, which is not the legacy's).  Called once every
  * particle is placed, before the files are written (twin of
  * legacy_f/gen/notes_bodies_2D.f: same conditions, wording and order).
  */
@@ -22,6 +23,17 @@ void notes_bodies_2d(struct gen_state *g)
                        "solver turns the body clockwise with the same "
                        "number (spec floating-bodies.md 10 item 2)",
                        fmt_int(kom).s, fmt_real(g->bodies[kom - 1].om).s);
+    for (k = 1; k <= g->nbody; k++)
+        if (g->bodies[k - 1].type == 2)
+            gen_log_printf(g,
+                           " note: floating body %s (Antifer): its moment of "
+                           "inertia I = %s (line 5 of its block in "
+                           "Floating_Bodies.txt) follows the formula of spec "
+                           "deck-format.md 5, which does not give the "
+                           "legacy's value (G17: 3.08613801 where it gives "
+                           "1.50922847); every other number and particle is "
+                           "the legacy's (docs/fidelity.md, issue 13)",
+                           fmt_int(k).s, fmt_real(g->bodies[k - 1].I).s);
     if (g->nbody > 0)
         gen_log_a(g, " note: every floating body has its corner particles "
                      "twice, the start corner only nearly coincident (spec "

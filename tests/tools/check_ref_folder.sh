@@ -73,13 +73,24 @@ genfiles=$GEN_FILES
 # in a solver folder RESTART is the solver's, not the generator's
 [ $solver_ref = 1 ] && genfiles=${GEN_FILES/RESTART/}
 bad=$(cmp_files "$deckdir" "$w" $genfiles)
+# a known difference (tests/tools/known_diffs.tsv): that file must agree
+# with its one listed line left out, and that line must still differ
+known=""
+while IFS=$'\t' read -r kf kfile kline kwhy; do
+  [ "$kf" = "$rel" ] || continue
+  case " $bad " in *" $kfile "*) ;; *) bad="$bad $kfile(known difference at line $kline is gone: remove its row)"; continue ;; esac
+  if cmp -s <(sed "${kline}d" "$deckdir/$kfile") <(sed "${kline}d" "$w/$kfile"); then
+    bad=$(echo " $bad " | sed "s/ $kfile / /"); bad=${bad% }; bad=${bad% }
+    known="$known except the known difference: $kfile line $kline ($kwhy)"
+  fi
+done < <(grep -v '^#' "$REPO/tests/tools/known_diffs.tsv")
 # the XZ precision answer (last deck question) must reach the solver
 want=$(grep -v '^[[:space:]]*$' "$deck" | tail -1 | awk '{print ($1 == 2) ? 8 : 4}')
 got=$(awk 'NR==1 {print $1}' "$w/precision_kind.2D" 2>/dev/null)
 [ "$got" = "$want" ] || bad="$bad precision_kind.2D(kind=$got, deck says $want)"
 if [ -n "$bad" ]; then fail "$label: generator files differ:$bad"; exit 0; fi
 if [ $solver_ref = 0 ] || [ "${GEN_ONLY:-0}" = 1 ]; then
-  pass "$label (generator files identical)"; exit 0
+  pass "$label (generator files identical${known})"; exit 0
 fi
 # solver_refused LOG STAGE: the solver failed; a folder whose generator
 # part is supported but whose solver part is not yet (pending_refs.tsv)
