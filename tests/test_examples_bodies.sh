@@ -51,6 +51,29 @@ for c in Case4 Case8; do
   else pass "$c: legacy_f and msph solve write the same $(echo $files | wc -w) files over t = 0 .. 0.002 s ($(grep -c . "$w/$c.f/DT") DT lines)"; fi
 done
 
+# the generator-only references of the family (bodies of both types and
+# boundary treatments, several bodies, the wedge in a Monaghan double-XZ
+# beach and beside a body): both solvers, from legacy_f's generator
+# files (and W7's motion table for a wedge), write the same bytes over
+# t = 0 .. 0.01 s -- the cases no solver reference covers.  (G18 is left
+# out: a generator test whose three Monaghan bodies blow the run up in
+# its first steps, in both solvers alike -- the cell grid runs away.)
+for g in G17_antifer_dalrymple_bcc_rotated G19_antifer_monaghan_bcc_correctp \
+         G20_wedge_monaghan_dxW_double G23_two_squares_dalrymple_correctp_double G24_beach_wedge_and_square_body; do
+  d=$REF/generator/$g; [ -d "$d" ] || continue
+  mkdir -p "$w/$g.f"
+  (cd "$w/$g.f" && "$BIN/SPHYSICSgen_2D" < "$d/deck.txt" > gen.log 2>&1) || { fail "$g: legacy_f generator failed"; continue; }
+  [ "$(head -1 "$w/$g.f/Tsunami_Landslide.txt" | tr -d ' ')" = 1 ] && cp "$REF/W7_wedge_beach_dalrymple/Benchmark_4_run30.txt" "$w/$g.f/"
+  short_indat "$w/$g.f" 0.01
+  cp -r "$w/$g.f" "$w/$g.c"
+  (cd "$w/$g.f" && "$BIN/SPHYSICS_2D" > solve.log 2>&1) || { fail "$g: legacy_f solver: $(tail -1 "$w/$g.f/solve.log")"; continue; }
+  (cd "$w/$g.c" && "$BIN/msph" solve --quiet > solve.log 2>&1) || { fail "$g: msph solve: $(tail -1 "$w/$g.c/solve.log")"; continue; }
+  files=$(cd "$w/$g.f" && ls $SOLVER_FILES_GLOB 2>/dev/null)
+  bad=$(cmp_files "$w/$g.f" "$w/$g.c" $files)
+  if [ -n "$bad" ]; then fail "$g: the solvers differ:$bad"
+  else pass "$g: legacy_f and msph solve write the same $(echo $files | wc -w) files over t = 0 .. 0.01 s ($(grep -c . "$w/$g.f/DT") DT lines)"; fi
+done
+
 # msph run on the deck in its own folder: the motion table is taken from
 # beside the deck
 mkdir -p "$w/user4"; cp "$EX/Case4"/* "$w/user4/"; chmod -R u+w "$w/user4"
