@@ -11,7 +11,9 @@
 # in its own folder (the motion table beside it) starts and writes its
 # first PART file.  Case4 without its motion table is refused by both
 # solvers before any output, naming the file, and nothing named
-# Benchmark_4_run30.txt is created.
+# Benchmark_4_run30.txt is created.  The generator-only references of
+# the family (G17, G19, G20, G23, G24) run through both solvers for
+# their first steps with the same bytes.
 set -u
 . "$(dirname "$0")/tools/common.sh"
 EX=$REF/examples
