@@ -1,19 +1,19 @@
 #!/usr/bin/env bash
-# The shipped SPHysics example decks of the floating-body and wedge family
-# run unchanged (issue 13 item 4): Case4 (the Raichlen wedge, its motion
-# table Benchmark_4_run30.txt beside the deck) and Case8 (x-periodic box
-# with an obstacle and two floating bodies), as the user brings them
-# (Windows line endings, compiler answer 3, which we ignore: spec
-# floating-bodies.md 9.1).  For each: both generators write the same
-# files from the unchanged deck; legacy_f's solver and msph solve, run for
-# the first steps (INDAT's tmax cut to a few steps: the full runs are
-# seconds of simulated time), write the same bytes; `msph run` on the deck
-# in its own folder (the motion table beside it) starts and writes its
-# first PART file.  Case4 without its motion table is refused by both
-# solvers before any output, naming the file, and nothing named
-# Benchmark_4_run30.txt is created.  The generator-only references of
-# the family (G17, G19, G20, G23, G24) run through both solvers for
-# their first steps with the same bytes.
+# The seven decks that ship with SPHysics 2D v2.2 (../shared/sphysics-ref/
+# examples) run unchanged (issue 13 item 4, issue 14 item 5), as the user
+# brings them (Windows line endings, compiler answer 3, which we ignore:
+# spec floating-bodies.md 9.1), with the input files the deck needs beside
+# it (Case4's wedge table Benchmark_4_run30.txt, Case7's paddle motion
+# FocusWavePaddle.dat).  For each: both generators write the same files
+# from the unchanged deck; legacy_f's solver and msph solve, run for the
+# first steps (INDAT's tmax cut: the full runs are seconds of simulated
+# time), write the same bytes.  `msph run` on Case4 in its own folder (the
+# motion table beside it) starts and writes its first PART file.  Case4
+# without its motion table is refused by both solvers before any output,
+# naming the file, and nothing named Benchmark_4_run30.txt is created.
+# The generator-only references of the floating-body family (G17, G19,
+# G20, G23, G24) run through both solvers for their first steps with the
+# same bytes.
 set -u
 . "$(dirname "$0")/tools/common.sh"
 EX=$REF/examples
@@ -27,7 +27,7 @@ short_indat() {
     mv "$1/INDAT.short" "$1/INDAT"
 }
 
-for c in Case4 Case8; do
+for c in Case1 Case2 Case3 Case4 Case6 Case7 Case8; do
   d=$EX/$c
   for p in f c; do
     mkdir -p "$w/$c.$p"
