@@ -146,7 +146,8 @@ enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
     S(bodies_i,  fi, SPH_BODIES_I)           \
     S(bodies_r,  fr, SPH_BODIES_R)           \
     A(bodies_xz,   SPH_BODIES_XZ)            \
-    A(bodies_nb,   SPH_BODIES_NB)
+    A(bodies_nb,   SPH_BODIES_NB)            \
+    A(riemann_r,   SPH_RIEMANN_R)
 
 /* ---- run parameters read from INDAT (spec deck-format.md 6) ---- */
 #define SPH_INDAT_I(X) \
@@ -508,6 +509,47 @@ enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
 
 #define SPH_BODIES_NB(X) \
     X(int, ibody, NB, "body number of boundary particle i (0: not a body particle)", "-")
+
+/* ---- approximate Riemann solvers (riemann-and-corrections.md 4-7; the
+ * rates of M, P_u, P_w, V E of the conservative formulation are rdot,
+ * udot, wdot, TEdot) ---- */
+#define SPH_RIEMANN_R(X) \
+    X(float, drhodx,  PAR, "Riemann: gradient sum d(rho)/dx, fluid-fluid pairs (riemann-and-corrections.md 5.1, 6.1, 7.3)", "kg/m^4") \
+    X(float, drhodz,  PAR, "Riemann: gradient sum d(rho)/dz", "kg/m^4") \
+    X(float, dTEdx,   PAR, "Riemann non-conservative: gradient sum de/dx (thermal energy)", "J/(kg m)") \
+    X(float, dTEdz,   PAR, "Riemann non-conservative: gradient sum de/dz", "J/(kg m)") \
+    X(float, drudx,   PAR, "Riemann conservative: gradient sum d(rho u)/dx (7.3 step 6)", "kg/(m^3 s)") \
+    X(float, drudz,   PAR, "Riemann conservative: gradient sum d(rho u)/dz", "kg/(m^3 s)") \
+    X(float, drwdx,   PAR, "Riemann conservative: gradient sum d(rho w)/dx", "kg/(m^3 s)") \
+    X(float, drwdz,   PAR, "Riemann conservative: gradient sum d(rho w)/dz", "kg/(m^3 s)") \
+    X(float, dEdx,    PAR, "Riemann conservative: gradient sum dE/dx (E total energy density)", "J/m^4") \
+    X(float, dEdz,    PAR, "Riemann conservative: gradient sum dE/dz", "J/m^4") \
+    X(float, dudx_o,  PAR, "Riemann: du/dx of the previous force evaluation (MUSCL slopes, 5.1)", "1/s") \
+    X(float, dudz_o,  PAR, "Riemann: du/dz of the previous force evaluation", "1/s") \
+    X(float, dwdx_o,  PAR, "Riemann: dw/dx of the previous force evaluation", "1/s") \
+    X(float, dwdz_o,  PAR, "Riemann: dw/dz of the previous force evaluation", "1/s") \
+    X(float, drhodx_o, PAR, "Riemann: d(rho)/dx of the previous force evaluation", "kg/m^4") \
+    X(float, drhodz_o, PAR, "Riemann: d(rho)/dz of the previous force evaluation", "kg/m^4") \
+    X(float, dTEdx_o, PAR, "Riemann: de/dx of the previous force evaluation", "J/(kg m)") \
+    X(float, dTEdz_o, PAR, "Riemann: de/dz of the previous force evaluation", "J/(kg m)") \
+    X(float, drudx_o, PAR, "Riemann: d(rho u)/dx of the previous force evaluation", "kg/(m^3 s)") \
+    X(float, drudz_o, PAR, "Riemann: d(rho u)/dz of the previous force evaluation", "kg/(m^3 s)") \
+    X(float, drwdx_o, PAR, "Riemann: d(rho w)/dx of the previous force evaluation", "kg/(m^3 s)") \
+    X(float, drwdz_o, PAR, "Riemann: d(rho w)/dz of the previous force evaluation", "kg/(m^3 s)") \
+    X(float, dEdx_o,  PAR, "Riemann: dE/dx of the previous force evaluation", "J/m^4") \
+    X(float, dEdz_o,  PAR, "Riemann: dE/dz of the previous force evaluation", "J/m^4") \
+    X(float, pVolo,   PAR, "Riemann conservative: volume V at the start of the step (7.7)", "m^2") \
+    X(float, rhoVol,  PAR, "Riemann conservative: integrated mass M = V rho (7.1)", "kg/m") \
+    X(float, rhoVolo, PAR, "Riemann conservative: M at the start of the step", "kg/m") \
+    X(float, pMomx,   PAR, "Riemann conservative: momentum P_u = V rho u", "kg/s") \
+    X(float, pMomz,   PAR, "Riemann conservative: momentum P_w = V rho w", "kg/s") \
+    X(float, pMomxo,  PAR, "Riemann conservative: P_u at the start of the step", "kg/s") \
+    X(float, pMomzo,  PAR, "Riemann conservative: P_w at the start of the step", "kg/s") \
+    X(float, Etot,    PAR, "Riemann conservative: total energy density E = rho (e + |v|^2/2)", "J/m^3") \
+    X(float, EtotVol, PAR, "Riemann conservative: V E", "J/m") \
+    X(float, EtotVolo, PAR, "Riemann conservative: V E at the start of the step", "J/m") \
+    X(float, aVol,    PAR, "Riemann conservative: pair-loop sum of the volume rate (7.3 step 9)", "1/s") \
+    X(float, Voldot,  PAR, "Riemann conservative: volume rate V aVol after the body force (7.5)", "m^2/s")
 /* clang-format on */
 
 /* The declarations the lists make (used by the headers named above):
