@@ -20,6 +20,7 @@ c     floating-body force and friction sums (floating-bodies.md 1)
       enddo
       do i = nstart, np
          call ac_prepare_2D(i)
+         if (iRiemannSolver .eq. 2) call riemann_keep_sums_2D(i)
          dudx(i) = 0.
          dudz(i) = 0.
          dwdx(i) = 0.

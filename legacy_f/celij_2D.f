@@ -17,7 +17,13 @@ c     floating-bodies.md 3).
      &           ini_kind_p2, lx2)
          endif
       else if (iwhat .eq. 1) then
-         if (IBC .eq. 1) then
+         if (IBC .eq. 1 .and. iRiemannSolver .eq. 1) then
+            call celij_BC_Monaghan_RiemannConservative_2D(j1, j2,
+     &           kind_p1, ini_kind_p2, lx2)
+         else if (IBC .eq. 1 .and. iRiemannSolver .eq. 2) then
+            call celij_BC_Monaghan_RiemannNonConservative_2D(j1, j2,
+     &           kind_p1, ini_kind_p2, lx2)
+         else if (IBC .eq. 1) then
             call celij_BC_Monaghan_2D(j1, j2, kind_p1, ini_kind_p2,
      &           lx2)
          else

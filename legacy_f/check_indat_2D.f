@@ -71,10 +71,7 @@ c     Each failure names the INDAT line and item (error_2D).
       if (i_kernelcorrection .ne. 0)
      &     call indat_bad_2D(40, 'i_kernelcorrection',
      &     i_kernelcorrection, 'kernel corrections are not supported')
-      if (iRiemannSolver .ne. 0 .and.
-     &    .not. (iRiemannSolver .eq. 2 .and. IBC .eq. 2))
-     &     call indat_bad_2D(41, 'iRiemannSolver', iRiemannSolver,
-     &     'Riemann solvers are not supported')
+      call check_riemann_2D
       if (i_algorithm .eq. 2 .and. ndt_VerletPerform .lt. 1)
      &     call indat_bad_2D(45, 'ndt_VerletPerform',
      &     ndt_VerletPerform, 'must be at least 1 with Verlet')

@@ -13,7 +13,13 @@ c     celij_2D (floating bodies: the FloatingBodies variants).
      &           ini_kind_p2)
          endif
       else if (iwhat .eq. 1) then
-         if (IBC .eq. 1) then
+         if (IBC .eq. 1 .and. iRiemannSolver .eq. 1) then
+            call self_BC_Monaghan_RiemannConservative_2D(j1, kind_p1,
+     &           ini_kind_p2)
+         else if (IBC .eq. 1 .and. iRiemannSolver .eq. 2) then
+            call self_BC_Monaghan_RiemannNonConservative_2D(j1,
+     &           kind_p1, ini_kind_p2)
+         else if (IBC .eq. 1) then
             call self_BC_Monaghan_2D(j1, kind_p1, ini_kind_p2)
          else
             call self_BC_Dalrymple_2D(j1, kind_p1, ini_kind_p2)
