@@ -43,7 +43,11 @@ c     (energy_2D and poute_2D append their records themselves.)
             iSnapshot = 0
          endif
 
-         if (i_algorithm .eq. 1) then
+         if (iRiemannSolver .eq. 1 .and. i_algorithm .eq. 1) then
+            call step_predictor_corrector_Conservative_2D
+         else if (iRiemannSolver .eq. 1) then
+            call step_symplectic_Conservative_2D
+         else if (i_algorithm .eq. 1) then
             call step_predictor_corrector_2D
          else if (i_algorithm .eq. 2) then
             call step_verlet_2D

@@ -14,10 +14,18 @@ c     notation), 17.12 step 1.
          call norm_function
          call div_function
       endif
-      call ac_2D
+      if (iRiemannSolver .eq. 1) then
+         call ac_Conservative_2D
+      else
+         call ac_2D
+      endif
       if (i_microsph .eq. 1) then
          call fcurv_function
          call cohesion_function
       endif
-      call correct_2D
+      if (iRiemannSolver .eq. 1) then
+         call correct_Conservative_2D
+      else
+         call correct_2D
+      endif
       end

@@ -112,6 +112,7 @@ c     ---- restart information and the particle file ----
          iflag(i) = 1
          pVol(i) = pm(i)/rhop(i)
       enddo
+      if (iRiemannSolver .eq. 1) call ini_Conservative_2D
       if (i_algorithm .eq. 2) then
          do i = 1, np
             xo(i)    = xp(i)

@@ -24,10 +24,19 @@ c     Spec file-formats.md 3.1-3.3, 3.6; floating-bodies.md 7.
 
       iu = 23
       open(iu, file = fname, status = 'replace')
-      do i = 1, np
-         write(iu, '(7e16.8)') xp(i), zp(i), up(i), wp(i), rhop(i),
-     &        p(i), pm(i)
-      enddo
+      if (iRiemannSolver .eq. 1) then
+c        conservative formulation: the integrated mass M in column 7
+c        (riemann-and-corrections.md 7.9)
+         do i = 1, np
+            write(iu, '(7e16.8)') xp(i), zp(i), up(i), wp(i), rhop(i),
+     &           p(i), rhoVol(i)
+         enddo
+      else
+         do i = 1, np
+            write(iu, '(7e16.8)') xp(i), zp(i), up(i), wp(i), rhop(i),
+     &           p(i), pm(i)
+         enddo
+      endif
       close(iu)
 
       open(iu, file = 'DT', status = 'old', position = 'append')
