@@ -9,7 +9,10 @@ c     floating-bodies.md 3).
       integer iwhat, j1, j2, kind_p1, ini_kind_p2, lx2
 
       if (iwhat .eq. 1 .and. num_FB .gt. 0) then
-         if (IBC .eq. 1) then
+         if (IBC .eq. 1 .and. iRiemannSolver .eq. 1) then
+            call celij_BC_Monaghan_FloatingBodies_RiemannConservative_2D
+     &           (j1, j2, kind_p1, ini_kind_p2, lx2)
+         else if (IBC .eq. 1) then
             call celij_BC_Monaghan_FloatingBodies_2D(j1, j2, kind_p1,
      &           ini_kind_p2, lx2)
          else

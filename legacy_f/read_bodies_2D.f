@@ -19,11 +19,12 @@ c     Spec floating-bodies.md 1, 7, 10; file-formats.md 2.7, 3.6, 4.6.
       real r3(3), rx
       logical restart
 
-c     Riemann solvers with bodies: issue 14 (the conservative body
-c     variant) -- refused for both boundary treatments
-      if (iRiemannSolver .ne. 0) call error_2D('INDAT', 41,
-     &     'iRiemannSolver', 'Riemann solvers with floating bodies'//
-     &     ' are not supported')
+c     Riemann solvers with bodies (issue 14): the conservative variant
+c     (floating-bodies.md 3.4) runs; the non-conservative one is
+c     refused (no reference run exercises it)
+      if (iRiemannSolver .eq. 2) call error_2D('INDAT', 41,
+     &     'iRiemannSolver', 'the non-conservative Riemann solver'//
+     &     ' with floating bodies is not supported')
       restart = itime .gt. 0
       if (restart) then
          fname = 'Floating_Bodies.RESTART'

@@ -5,7 +5,10 @@ c     celij_2D (floating bodies: the FloatingBodies variants).
       integer iwhat, j1, kind_p1, ini_kind_p2
 
       if (iwhat .eq. 1 .and. num_FB .gt. 0) then
-         if (IBC .eq. 1) then
+         if (IBC .eq. 1 .and. iRiemannSolver .eq. 1) then
+            call self_BC_Monaghan_FloatingBodies_RiemannConservative_2D
+     &           (j1, kind_p1, ini_kind_p2)
+         else if (IBC .eq. 1) then
             call self_BC_Monaghan_FloatingBodies_2D(j1, kind_p1,
      &           ini_kind_p2)
          else

@@ -40,8 +40,13 @@ c     (legacy defect 11 #6: gravity included, sqrt of the mass).
          if (.not. (fa_max .gt. 0.)) i_max = 0
       endif
 
-      if (i_max .gt. 0) then
+c     the momentum rate of a body particle is its force sum ax, az
+c     (the body force routine visits the fluid only); its M is m
+      if (i_max .gt. nb) then
          s = (udot(i_max)*udot(i_max) + wdot(i_max)*wdot(i_max))**0.25
+     &       /sqrt(rhoVol(i_max))
+      else if (i_max .gt. 0) then
+         s = (ax(i_max)*ax(i_max) + az(i_max)*az(i_max))**0.25
      &       /sqrt(rhoVol(i_max))
       else
          s = (grx*grx + grz*grz)**0.25
