@@ -117,10 +117,10 @@ if [ -d "$r5" ]; then
   refused "body numbered 2 first" "$d" 'Floating_Bodies.txt line 3: body number: must be 1'
   d=$w/badrange; base "$d" "$r5"; sed -i '12s/.*/        2280/' "$d/Floating_Bodies.txt"
   refused "body beyond nb" "$d" 'Floating_Bodies.txt line 12: last particle of the body: '
-  # a Riemann solver with bodies (issue 14): refused for Dalrymple too,
-  # where the body-free legacy silently runs without it
+  # a Riemann solver with Dalrymple boundaries (issue 14): refused, bodies
+  # or not (the legacy silently never calls it)
   d=$w/riemann2; base "$d" "$r5"; sed -i '41s/.*/           2/' "$d/INDAT"
-  refused "Riemann option 2 with Dalrymple bodies" "$d" 'INDAT line 41: iRiemannSolver: Riemann solvers with floating bodies are not supported'
+  refused "Riemann option 2 with Dalrymple bodies" "$d" 'INDAT line 41: iRiemannSolver: 2: a Riemann solver needs repulsive \(Monaghan\) boundaries'
 fi
 r6=$REF/W6_box_floating_two_bodies_monaghan
 if [ -d "$r6" ]; then
