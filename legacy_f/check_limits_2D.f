@@ -24,6 +24,12 @@ c     Spec algorithm.md 11, 12, 17.15.
                   nlost = nlost + 1
                   write(6, 100) i, xp(i), zp(i)
                   write(6, 101) nlost, time
+                  if (iRiemannSolver .eq. 1 .and. nlost .eq. 1)
+     &                 write(6, '(a)') 'note: conservative Riemann'//
+     &                 ' solver: as the legacy, a lost particle keeps'//
+     &                 ' its momentum and moves on with its last'//
+     &                 ' velocity (riemann-and-corrections.md 7.10,'//
+     &                 ' 11 #14)'
                   iflag(i) = 0
                   xp(i) = xtrash
                   zp(i) = ztrash

@@ -36,4 +36,10 @@ c     combinations), 11 #1, #2, #4, #15.
      &     i_algorithm, 'the conservative Riemann solver needs the '//
      &     'predictor-corrector (1) or symplectic (3) scheme '//
      &     '(riemann-and-corrections.md 1, 11 #4)')
+      if (iRiemannSolver .eq. 1) write(6, '(a)') 'note: conservative'//
+     &     ' Riemann solver: as the legacy, the laminar viscous term'//
+     &     ' is scaled by the volume instead of the mass, there is no'//
+     &     ' wall friction, and the time step takes the momentum rate'//
+     &     ' with gravity over sqrt(M) (riemann-and-corrections.md'//
+     &     ' 7.5, 7.6, 11 #6)'
       end
