@@ -2,7 +2,8 @@ c     ac_2D -- one force evaluation: prepares p/rho**2 and zeroes the
 c     accumulators, visits every neighbour pair (cell_pairs_2D) and
 c     stores the rates.  The cell lists must have been built
 c     (divide_2D).  Spec floating-bodies.md 1; algorithm.md 5.3, 5.6, 17.4, 17.10 (first
-c     paragraph).
+c     paragraph); the kernel corrections' passes (ac_KGC_2D before,
+c     ac_KC_2D after the pair loop): riemann-and-corrections.md 2, 3, 8.
       subroutine ac_2D
       include 'common.2D'
       integer i, k
@@ -15,6 +16,7 @@ c     floating-body force and friction sums (floating-bodies.md 1)
          FB_Zfric(k) = 0.
          n_fric(k) = 0
       enddo
+      if (i_kernelcorrection .eq. 2) call ac_KGC_2D
       do i = nbfm + 1, nb
          call ac_prepare_2D(i)
       enddo
@@ -28,6 +30,7 @@ c     floating-body force and friction sums (floating-bodies.md 1)
             vort_a(i) = 0.
             vort_b(i) = 0.
          endif
+         if (i_kernelcorrection .eq. 1) kc_sum(i) = 0.
       enddo
 
       call cell_pairs_2D(1)
@@ -40,4 +43,5 @@ c     floating-body force and friction sums (floating-bodies.md 1)
          wx(i)    = eps*zcor(i)
          TEdot(i) = aTE(i)
       enddo
+      if (i_kernelcorrection .eq. 1) call ac_KC_2D
       end

@@ -9,7 +9,8 @@ c       visits of ac_periodic_2D.
 c     iwhat selects what a visited pair does: 1 force evaluation
 c     (celij_2D / self_2D by boundary treatment), 2 Shepard filter,
 c     3 and 4 the two MLS passes, 5 colour, 6 normal, 7 curvature,
-c     8 adhesion and cohesion (Micro-SPH).  The filters and the colour,
+c     8 adhesion and cohesion (Micro-SPH), 9 the KGC matrix pass
+c     (riemann-and-corrections.md 3.1).  The filters and the colour,
 c     normal and curvature passes only use fluid pairs (17.14,
 c     microsph.md 2), so for them pass A and the boundary partners,
 c     which contribute nothing, are not visited.

@@ -68,9 +68,9 @@ c     Each failure names the INDAT line and item (error_2D).
       if (ivar_dt .eq. 1 .and. .not. (CFL_number .gt. 0.))
      &     call indat_bad_real_2D(38, 'CFL_number', CFL_number,
      &     'must be positive with a variable time step')
-      if (i_kernelcorrection .ne. 0)
+      if (i_kernelcorrection .lt. 0 .or. i_kernelcorrection .gt. 2)
      &     call indat_bad_2D(40, 'i_kernelcorrection',
-     &     i_kernelcorrection, 'kernel corrections are not supported')
+     &     i_kernelcorrection, 'must be 0, 1 (KC) or 2 (KGC)')
       if (iRiemannSolver .ne. 0 .and.
      &    .not. (iRiemannSolver .eq. 2 .and. IBC .eq. 2))
      &     call indat_bad_2D(41, 'iRiemannSolver', iRiemannSolver,
@@ -84,4 +84,16 @@ c     Each failure names the INDAT line and item (error_2D).
       if (IBC .eq. 2 .and. ndt_DBCPerform .lt. 1)
      &     call indat_bad_2D(47, 'ndt_DBCPerform', ndt_DBCPerform,
      &     'must be at least 1 with dynamic boundaries')
+c     KGC with dynamic boundaries: a legacy behaviour kept, with a note
+c     (riemann-and-corrections.md 3.3, 11 item 13)
+      if (i_kernelcorrection .eq. 2 .and. IBC .ne. 1) write(6, '(a)')
+     &     'note: KGC with dynamic boundaries: boundary particles'//
+     &     ' keep the uncorrected kernel gradient, so the pair terms'//
+     &     ' are not antisymmetric (riemann-and-corrections.md 3.3,'//
+     &     ' 11 item 13)'
+      if (i_vort .eq. 1) write(6, '(a)')
+     &     'note: vorticity output: the vorticity of DETPART goes to'//
+     &     ' MovingBodyHistory.out and of EPART to fort.34, stale'//
+     &     ' copies of the last PART step''s'//
+     &     ' (riemann-and-corrections.md 10, 11 item 12)'
       end

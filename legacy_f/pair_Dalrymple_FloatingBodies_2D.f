@@ -16,11 +16,20 @@ c     In: indices, separation (drx, drz) = x_i - x_j (XZ kind), rr2.
       real rr2
       real dux, dwz, frx, frz, Wab, rhobar, robar, cbar, dot
       real pmp, fw, ri, rj, termi, termj, eni, enj, dvgw, fxi, fxj
-      real gx, gz, vki, vkj
+      real gx, gz, vki, vkj, frxj, frzj, dvgwj
 
       dux = up(i) - up(j)
       dwz = wp(i) - wp(j)
       call kernel_2D(drx, drz, rr2, frx, frz, Wab)
+c     kernel corrections (riemann-and-corrections.md 2, 3.2): (frx,
+c     frz) becomes G_i and (frxj, frzj) G_j
+      frxj = frx
+      frzj = frz
+      if (i_kernelcorrection .eq. 1) then
+         call kernel_correction_KC_2D(i, j, Wab)
+      else if (i_kernelcorrection .eq. 2) then
+         call kernel_correction_KGC_2D(i, j, frx, frz, frxj, frzj)
+      endif
 
       rhobar = 0.5*(rhop(i) + rhop(j))
       robar  = 2./(rhop(i) + rhop(j))
@@ -56,11 +65,11 @@ c     others nothing
          az(i) = az(i) - pm(j)*pmp*frz*pm(i)
       endif
       if (j .gt. nb) then
-         ax(j) = ax(j) + pm(i)*pmp*frx
-         az(j) = az(j) + pm(i)*pmp*frz
+         ax(j) = ax(j) + pm(i)*pmp*frxj
+         az(j) = az(j) + pm(i)*pmp*frzj
       else if (j .gt. nbfm) then
-         ax(j) = ax(j) + pm(i)*pmp*frx*pm(j)
-         az(j) = az(j) + pm(i)*pmp*frz*pm(j)
+         ax(j) = ax(j) + pm(i)*pmp*frxj*pm(j)
+         az(j) = az(j) + pm(i)*pmp*frzj*pm(j)
       endif
 
 c     velocity-gradient sums (needed by the SPS model only)
@@ -71,8 +80,8 @@ c     velocity-gradient sums (needed by the SPS model only)
          dudz(i) = dudz(i) - dux*gz
          dwdx(i) = dwdx(i) - dwz*gx
          dwdz(i) = dwdz(i) - dwz*gz
-         gx = pVol(i)*frx
-         gz = pVol(i)*frz
+         gx = pVol(i)*frxj
+         gz = pVol(i)*frzj
          dudx(j) = dudx(j) - dux*gx
          dudz(j) = dudz(j) - dux*gz
          dwdx(j) = dwdx(j) - dwz*gx
@@ -81,19 +90,21 @@ c     velocity-gradient sums (needed by the SPS model only)
 
 c     viscosity (adds its own terms to ax, az)
       if (i_visc_phases .eq. 1) call pair_viscosity_2D(i, j)
-      call viscosity_2D(i, j, drx, drz, rr2, dux, dwz, frx, frz, dot,
+      call viscosity_2D(i, j, drx, drz, rr2, dux, dwz, frx, frz, frxj,
+     &     frzj, dot,
      &     rhobar, robar, cbar, termi, termj)
 
 c     thermal energy
       eni = 0.5*pmp*(frx*dux + frz*dwz)
-      enj = 0.5*pmp*(frx*dux + frz*dwz)
+      enj = 0.5*pmp*(frxj*dux + frzj*dwz)
       aTE(i) = aTE(i) + pm(j)*(eni + termi)
       aTE(j) = aTE(j) + pm(i)*(enj + termj)
 
 c     continuity
       dvgw = dux*frx + dwz*frz
+      dvgwj = dux*frxj + dwz*frzj
       ar(i) = ar(i) + pm(j)*dvgw
-      ar(j) = ar(j) + pm(i)*dvgw
+      ar(j) = ar(j) + pm(i)*dvgwj
 
 c     XSPH
       fxi = pm(j)*Wab*robar
@@ -110,7 +121,7 @@ c     vorticity, on snapshot steps, fluid pairs only
          vort_a(i) = vort_a(i) + dwz*frx*vki
          vort_b(i) = vort_b(i) + dux*frz*vki
          vkj = pm(i)/rhop(j)
-         vort_a(j) = vort_a(j) + dwz*frx*vkj
-         vort_b(j) = vort_b(j) + dux*frz*vkj
+         vort_a(j) = vort_a(j) + dwz*frxj*vkj
+         vort_b(j) = vort_b(j) + dux*frzj*vkj
       endif
       end

@@ -12,11 +12,20 @@ c     the distance test.  Spec algorithm.md 5.4 and 17.5 (Monaghan).
       real rr2
       real dux, dwz, frx, frz, Wab, rhobar, robar, cbar, dot
       real pmp, fw, ri, rj, termi, termj, eni, enj, dvgw, fxi, fxj
-      real gx, gz, vki, vkj, fxbp, fzbp, tau_w
+      real gx, gz, vki, vkj, frxj, frzj, dvgwj, fxbp, fzbp, tau_w
 
       dux = up(i) - up(j)
       dwz = wp(i) - wp(j)
       call kernel_2D(drx, drz, rr2, frx, frz, Wab)
+c     kernel corrections (riemann-and-corrections.md 2, 3.2): (frx,
+c     frz) becomes G_i and (frxj, frzj) G_j
+      frxj = frx
+      frzj = frz
+      if (i_kernelcorrection .eq. 1) then
+         call kernel_correction_KC_2D(i, j, Wab)
+      else if (i_kernelcorrection .eq. 2) then
+         call kernel_correction_KGC_2D(i, j, frx, frz, frxj, frzj)
+      endif
 
       rhobar = 0.5*(rhop(i) + rhop(j))
       robar  = 2./(rhop(i) + rhop(j))
@@ -46,8 +55,8 @@ c     the distance test.  Spec algorithm.md 5.4 and 17.5 (Monaghan).
 c        ---- fluid - fluid ----
          ax(i) = ax(i) - pm(j)*pmp*frx
          az(i) = az(i) - pm(j)*pmp*frz
-         ax(j) = ax(j) + pm(i)*pmp*frx
-         az(j) = az(j) + pm(i)*pmp*frz
+         ax(j) = ax(j) + pm(i)*pmp*frxj
+         az(j) = az(j) + pm(i)*pmp*frzj
 
          if (i_viscos .eq. 3) then
             gx = pVol(j)*frx
@@ -56,8 +65,8 @@ c        ---- fluid - fluid ----
             dudz(i) = dudz(i) - dux*gz
             dwdx(i) = dwdx(i) - dwz*gx
             dwdz(i) = dwdz(i) - dwz*gz
-            gx = pVol(i)*frx
-            gz = pVol(i)*frz
+            gx = pVol(i)*frxj
+            gz = pVol(i)*frzj
             dudx(j) = dudx(j) - dux*gx
             dudz(j) = dudz(j) - dux*gz
             dwdx(j) = dwdx(j) - dwz*gx
@@ -66,15 +75,16 @@ c        ---- fluid - fluid ----
 
          if (i_visc_phases .eq. 1) call pair_viscosity_2D(i, j)
          call viscosity_2D(i, j, drx, drz, rr2, dux, dwz, frx, frz,
-     &        dot, rhobar, robar, cbar, termi, termj)
+     &        frxj, frzj, dot, rhobar, robar, cbar, termi, termj)
 
 c        continuity before energy (the reverse of the Dalrymple order)
          dvgw = dux*frx + dwz*frz
+         dvgwj = dux*frxj + dwz*frzj
          ar(i) = ar(i) + pm(j)*dvgw
-         ar(j) = ar(j) + pm(i)*dvgw
+         ar(j) = ar(j) + pm(i)*dvgwj
 
          eni = 0.5*pmp*(frx*dux + frz*dwz)
-         enj = 0.5*pmp*(frx*dux + frz*dwz)
+         enj = 0.5*pmp*(frxj*dux + frzj*dwz)
          aTE(i) = aTE(i) + pm(j)*(eni + termi)
          aTE(j) = aTE(j) + pm(i)*(enj + termj)
 
@@ -90,8 +100,8 @@ c        continuity before energy (the reverse of the Dalrymple order)
             vort_a(i) = vort_a(i) + dwz*frx*vki
             vort_b(i) = vort_b(i) + dux*frz*vki
             vkj = pm(i)/rhop(j)
-            vort_a(j) = vort_a(j) + dwz*frx*vkj
-            vort_b(j) = vort_b(j) + dux*frz*vkj
+            vort_a(j) = vort_a(j) + dwz*frxj*vkj
+            vort_b(j) = vort_b(j) + dux*frzj*vkj
          endif
 
       else if (i .gt. nb) then
@@ -110,7 +120,7 @@ c        ---- boundary i, fluid j ----
          call monaghanBC_2D(j, i, mdrx, mdrz, -dux, -dwz, fxbp, fzbp)
          ax(j) = ax(j) + fxbp
          az(j) = az(j) + fzbp
-         tau_w = pVol(j)*visc_wall*((drx*frx + drz*frz)/(rr2 + eta2))
+         tau_w = pVol(j)*visc_wall*((drx*frxj + drz*frzj)/(rr2 + eta2))
          ax(j) = ax(j) - tau_w*dux
          az(j) = az(j) - tau_w*dwz
       endif

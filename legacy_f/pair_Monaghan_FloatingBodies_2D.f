@@ -19,11 +19,20 @@ c     algorithm.md 17.5 steps 1-8.
       real rr2
       real dux, dwz, frx, frz, Wab, rhobar, robar, cbar, dot
       real pmp, fw, ri, rj, termi, termj, eni, enj, dvgw, fxi, fxj
-      real gx, gz, vki, vkj, fxbp, fzbp, tau_w, vv
+      real gx, gz, vki, vkj, frxj, frzj, dvgwj, fxbp, fzbp, tau_w, vv
 
       dux = up(i) - up(j)
       dwz = wp(i) - wp(j)
       call kernel_2D(drx, drz, rr2, frx, frz, Wab)
+c     kernel corrections (riemann-and-corrections.md 2, 3.2): (frx,
+c     frz) becomes G_i and (frxj, frzj) G_j
+      frxj = frx
+      frzj = frz
+      if (i_kernelcorrection .eq. 1) then
+         call kernel_correction_KC_2D(i, j, Wab)
+      else if (i_kernelcorrection .eq. 2) then
+         call kernel_correction_KGC_2D(i, j, frx, frz, frxj, frzj)
+      endif
 
       rhobar = 0.5*(rhop(i) + rhop(j))
       robar  = 2./(rhop(i) + rhop(j))
@@ -53,8 +62,8 @@ c     algorithm.md 17.5 steps 1-8.
 c        ---- fluid - fluid ----
          ax(i) = ax(i) - pm(j)*pmp*frx
          az(i) = az(i) - pm(j)*pmp*frz
-         ax(j) = ax(j) + pm(i)*pmp*frx
-         az(j) = az(j) + pm(i)*pmp*frz
+         ax(j) = ax(j) + pm(i)*pmp*frxj
+         az(j) = az(j) + pm(i)*pmp*frzj
 
          if (i_viscos .eq. 3) then
             gx = pVol(j)*frx
@@ -63,8 +72,8 @@ c        ---- fluid - fluid ----
             dudz(i) = dudz(i) - dux*gz
             dwdx(i) = dwdx(i) - dwz*gx
             dwdz(i) = dwdz(i) - dwz*gz
-            gx = pVol(i)*frx
-            gz = pVol(i)*frz
+            gx = pVol(i)*frxj
+            gz = pVol(i)*frzj
             dudx(j) = dudx(j) - dux*gx
             dudz(j) = dudz(j) - dux*gz
             dwdx(j) = dwdx(j) - dwz*gx
@@ -73,14 +82,15 @@ c        ---- fluid - fluid ----
 
          if (i_visc_phases .eq. 1) call pair_viscosity_2D(i, j)
          call viscosity_2D(i, j, drx, drz, rr2, dux, dwz, frx, frz,
-     &        dot, rhobar, robar, cbar, termi, termj)
+     &        frxj, frzj, dot, rhobar, robar, cbar, termi, termj)
 
          dvgw = dux*frx + dwz*frz
+         dvgwj = dux*frxj + dwz*frzj
          ar(i) = ar(i) + pm(j)*dvgw
-         ar(j) = ar(j) + pm(i)*dvgw
+         ar(j) = ar(j) + pm(i)*dvgwj
 
          eni = 0.5*pmp*(frx*dux + frz*dwz)
-         enj = 0.5*pmp*(frx*dux + frz*dwz)
+         enj = 0.5*pmp*(frxj*dux + frzj*dwz)
          if (iself .eq. 1) then
 c           legacy slip: T_j in the energy of i
             aTE(i) = aTE(i) + pm(j)*(eni + termj)
@@ -106,8 +116,8 @@ c           legacy slip: m_j in the XSPH of j
             vort_a(i) = vort_a(i) + dwz*frx*vki
             vort_b(i) = vort_b(i) + dux*frz*vki
             vkj = pm(i)/rhop(j)
-            vort_a(j) = vort_a(j) + dwz*frx*vkj
-            vort_b(j) = vort_b(j) + dux*frz*vkj
+            vort_a(j) = vort_a(j) + dwz*frxj*vkj
+            vort_b(j) = vort_b(j) + dux*frzj*vkj
          endif
 
       else if (i .gt. nb) then
@@ -140,7 +150,7 @@ c        ---- boundary i, fluid j ----
      &        -dwz, fxbp, fzbp)
          ax(j) = ax(j) + fxbp
          az(j) = az(j) + fzbp
-         tau_w = pVol(j)*visc_wall*((drx*frx + drz*frz)/(rr2 + eta2))
+         tau_w = pVol(j)*visc_wall*((drx*frxj + drz*frzj)/(rr2 + eta2))
          ax(j) = ax(j) - tau_w*dux
          az(j) = az(j) - tau_w*dwz
          if (i .gt. nbfm) then

@@ -2,8 +2,9 @@ c     poute_2D -- writes one particle snapshot: PART_<ngrab> (ikind 1),
 c     DETPART_<ngrabdet> (ikind 2) or EPART (ikind 3), np lines
 c     7E16.8 of x, z, u, w, rho, p, m; appends the DT line (DT is
 c     created by SPHYSICS_2D); rewrites Floating_Bodies.RESTART; with
-c     i_vort = 1 writes VORT_<ngrab> for PART snapshots; with Micro-SPH
-c     options the side file of poute_microsph_2D.
+c     i_vort = 1 writes VORT_<ngrab> for PART snapshots (for DETPART
+c     and EPART the legacy's stray copies, riemann-and-corrections.md
+c     10); with Micro-SPH options the side file of poute_microsph_2D.
 c     Floating_Bodies.RESTART holds the flag, nbfm and the bodies'
 c     current state (centres in the XZ kind).
 c     Spec file-formats.md 3.1-3.3, 3.6; floating-bodies.md 7.
@@ -34,9 +35,19 @@ c     Spec file-formats.md 3.1-3.3, 3.6; floating-bodies.md 7.
       write(iu, *) time, dt1, dt2, dtnew
       close(iu)
 
-      if (ikind .eq. 1 .and. i_vort .eq. 1) then
-         write(fname, '(a,i4.4)') 'VORT_', ngrab
-         open(iu, file = fname, status = 'replace')
+      if (i_vort .eq. 1) then
+c        the legacy writes the vorticity of a DETPART to the open
+c        MovingBodyHistory.out and of EPART to fort.34 (the unit after
+c        the snapshot's; riemann-and-corrections.md 10, 11 item 12)
+         if (ikind .eq. 1) then
+            write(fname, '(a,i4.4)') 'VORT_', ngrab
+            open(iu, file = fname, status = 'replace')
+         else if (ikind .eq. 2) then
+            open(iu, file = 'MovingBodyHistory.out', status = 'old',
+     &           position = 'append')
+         else
+            open(iu, file = 'fort.34', status = 'replace')
+         endif
          do i = 1, nb
             write(iu, '(e16.8)') 0.
          enddo

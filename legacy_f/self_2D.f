@@ -28,6 +28,8 @@ c     celij_2D (floating bodies: the FloatingBodies variants).
          call norm_cal_selfij(j1)
       else if (iwhat .eq. 7) then
          call div_cal_selfij(j1)
+      else if (iwhat .eq. 9) then
+         call pre_self_KGC_2D(j1, kind_p1, ini_kind_p2)
       else
          call coh_cal_selfij(j1, kind_p1)
       endif

@@ -146,7 +146,8 @@ enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
     S(bodies_i,  fi, SPH_BODIES_I)           \
     S(bodies_r,  fr, SPH_BODIES_R)           \
     A(bodies_xz,   SPH_BODIES_XZ)            \
-    A(bodies_nb,   SPH_BODIES_NB)
+    A(bodies_nb,   SPH_BODIES_NB)            \
+    A(kercor_r,    SPH_KERCOR_R)
 
 /* ---- run parameters read from INDAT (spec deck-format.md 6) ---- */
 #define SPH_INDAT_I(X) \
@@ -508,6 +509,18 @@ enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
 
 #define SPH_BODIES_NB(X) \
     X(int, ibody, NB, "body number of boundary particle i (0: not a body particle)", "-")
+
+/* ---- kernel corrections (spec riemann-and-corrections.md 2, 3) ---- */
+#define SPH_KERCOR_R(X) \
+    X(float, kc_sum,  PAR, "KC: sum of W V over the fluid partners (2)", "-") \
+    X(float, kgc_M11, PAR, "KGC matrix M11 (3.1 step 2)", "-") \
+    X(float, kgc_M12, PAR, "KGC matrix M12", "-") \
+    X(float, kgc_M21, PAR, "KGC matrix M21", "-") \
+    X(float, kgc_M22, PAR, "KGC matrix M22", "-") \
+    X(float, kgc_L11, PAR, "KGC inverse L11 (3.1 step 3)", "-") \
+    X(float, kgc_L12, PAR, "KGC inverse L12", "-") \
+    X(float, kgc_L21, PAR, "KGC inverse L21", "-") \
+    X(float, kgc_L22, PAR, "KGC inverse L22", "-")
 /* clang-format on */
 
 /* The declarations the lists make (used by the headers named above):

@@ -1,0 +1,33 @@
+c     pre_celij_KGC_2D -- neighbour-cell visit (j1, j2) of the KGC
+c     matrix pass (both boundary treatments): every particle of kind
+c     kind_p1 in cell j1 against every particle of kinds ini_kind_p2..2
+c     in cell j2, in list order.  lx2 = column of j1 plus one, the flag
+c     of the periodic separation correction.  Spec algorithm.md 5.2
+c     items 5-6, 12, 17.5 steps 1-2, riemann-and-corrections.md 3.1; the pair sums
+c     are in pair_KGC_2D.
+      subroutine pre_celij_KGC_2D(j1, j2, kind_p1, ini_kind_p2,
+     &     lx2)
+      include 'common.2D'
+      integer j1, j2, kind_p1, ini_kind_p2, lx2
+      integer kind_p2, ii, jj, i, j
+      real(kind_p) drx, drz
+      real rr2
+
+      do kind_p2 = ini_kind_p2, 2
+         if (nc(j2, kind_p2) .gt. 0) then
+            do ii = 1, nc(j1, kind_p1)
+               i = ibox(ii, j1, kind_p1)
+               do jj = 1, nc(j2, kind_p2)
+                  j = ibox(jj, j2, kind_p2)
+                  drx = xp(i) - xp(j)
+                  drz = zp(i) - zp(j)
+                  if (i_periodicOBs(1) .eq. 1)
+     &                 call periodicityCorrection_2D(i, j, drx, lx2)
+                  rr2 = drx*drx + drz*drz
+                  if (rr2 .lt. fourh2 .and. rr2 .gt. 1.e-18)
+     &                 call pair_KGC_2D(i, j, drx, drz, rr2)
+               enddo
+            enddo
+         endif
+      enddo
+      end
