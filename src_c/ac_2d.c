@@ -1,8 +1,12 @@
 /* ac_2d.c -- prepares p/rho^2 and zeroes the sums, visits every pair
  * (cell_pairs_2d) and stores the rates (spec algorithm.md 5.3, 5.6, 17.4,
- * 17.10 first paragraph; twin of legacy_f/ac_2D.f). */
+ * 17.10 first paragraph; the kernel corrections' passes, ac_kgc_2d before
+ * and ac_kc_2d after the pair loop: riemann-and-corrections.md 2, 3, 8;
+ * twin of legacy_f/ac_2D.f). */
 #include "ac_2d.h"
 
+#include "ac_kc_2d.h"
+#include "ac_kgc_2d.h"
 #include "ac_prepare_2d.h"
 #include "cell_pairs_2d.h"
 #include "sph_pass.h"
@@ -19,6 +23,8 @@ void ac_2d(struct sph_state *s)
         s->fr->FB_Zfric[k] = 0.0f;
         s->fi->n_fric[k] = 0;
     }
+    if (ii->i_kernelcorrection == SPH_KERCOR_KGC)
+        ac_kgc_2d(s);
     for (int i = ii->nbfm + 1; i <= ii->nb; i++)
         ac_prepare_2d(s, i);
     for (int i = nstart; i <= np; i++) {
@@ -31,6 +37,8 @@ void ac_2d(struct sph_state *s)
             s->vort_a[i] = 0.0f;
             s->vort_b[i] = 0.0f;
         }
+        if (ii->i_kernelcorrection == SPH_KERCOR_KC)
+            s->kc_sum[i] = 0.0f;
     }
 
     cell_pairs_2d(s, SPH_PASS_FORCES);
@@ -44,4 +52,6 @@ void ac_2d(struct sph_state *s)
         s->wx[i] = eps * s->zcor[i];
         s->TEdot[i] = s->aTE[i];
     }
+    if (ii->i_kernelcorrection == SPH_KERCOR_KC)
+        ac_kc_2d(s);
 }

@@ -5,13 +5,14 @@
 #include "sph_pass.h"
 
 #include "celij_bc_dalrymple_2d.h"
-#include "celij_bc_monaghan_2d.h"
 #include "celij_bc_dalrymple_floatingbodies_2d.h"
+#include "celij_bc_monaghan_2d.h"
 #include "celij_bc_monaghan_floatingbodies_2d.h"
 #include "coh_cal_celij.h"
 #include "color_cal_celij.h"
 #include "div_cal_celij.h"
 #include "norm_cal_celij.h"
+#include "pre_celij_kgc_2d.h"
 #include "pre_celij_mls_2d.h"
 #include "pre_celij_shepard_2d.h"
 
@@ -20,8 +21,8 @@ void celij_2d(struct sph_state *s, int iwhat, int j1, int j2, int kind_p1,
 {
     if (iwhat == SPH_PASS_FORCES) {
         if (s->fi->num_FB > 0 && s->ii->IBC == 1)
-            celij_bc_monaghan_floatingbodies_2d(s, j1, j2, kind_p1,
-                                                ini_kind_p2, lx2);
+            celij_bc_monaghan_floatingbodies_2d(s, j1, j2, kind_p1, ini_kind_p2,
+                                                lx2);
         else if (s->fi->num_FB > 0)
             celij_bc_dalrymple_floatingbodies_2d(s, j1, j2, kind_p1,
                                                  ini_kind_p2, lx2);
@@ -39,6 +40,8 @@ void celij_2d(struct sph_state *s, int iwhat, int j1, int j2, int kind_p1,
         norm_cal_celij(s, j1, j2, lx2);
     } else if (iwhat == SPH_PASS_CURVATURE) {
         div_cal_celij(s, j1, j2, lx2);
+    } else if (iwhat == SPH_PASS_KGC) {
+        pre_celij_kgc_2d(s, j1, j2, kind_p1, ini_kind_p2, lx2);
     } else { /* SPH_PASS_ADHESION */
         coh_cal_celij(s, j1, j2, kind_p1, ini_kind_p2, lx2);
     }

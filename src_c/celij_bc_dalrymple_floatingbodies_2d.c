@@ -10,11 +10,17 @@
 #include "pair_dalrymple_floatingbodies_2d.h"
 
 void celij_bc_dalrymple_floatingbodies_2d(struct sph_state *s, int j1, int j2,
-                                    int kind_p1, int ini_kind_p2, int lx2)
+                                          int kind_p1, int ini_kind_p2, int lx2)
 {
     struct sph_visit_acc acc = pair_visit_start();
-    visit_neighbour_cells(s, &acc, j1, j2, kind_p1,
-                          kind_p1 == 1 ? 1 : ini_kind_p2, lx2,
-                          pair_dalrymple_floatingbodies_2d);
+    int kind_p2 = kind_p1 == 1 ? 1 : ini_kind_p2;
+    /* the kernel correction selects the pair function (sph_pass.h; no KGC
+     * with floating bodies) */
+    if (s->ii->i_kernelcorrection == SPH_KERCOR_KC)
+        visit_neighbour_cells(s, &acc, j1, j2, kind_p1, kind_p2, lx2,
+                              pair_dalrymple_floatingbodies_kc_2d);
+    else
+        visit_neighbour_cells(s, &acc, j1, j2, kind_p1, kind_p2, lx2,
+                              pair_dalrymple_floatingbodies_2d);
     pair_visit_end(s, &acc);
 }

@@ -4,6 +4,8 @@
  * deck-format.md 6). */
 #include "check_indat_2d.h"
 
+#include <stdio.h>
+
 /* the C twins of legacy_f/indat_bad_2D.f and indat_bad_real_2D.f: the
  * record of an unusable INDAT value (the legacy stops; C returns) */
 static int bad_int(struct sph_state *s, int status, int line, const char *item,
@@ -91,9 +93,9 @@ int check_indat_2d(struct sph_state *s)
     if (ii->ivar_dt == 1 && !(ir->CFL_number > 0.0f))
         return bad_real(s, 38, "CFL_number", ir->CFL_number,
                         "must be positive with a variable time step");
-    if (ii->i_kernelcorrection != 0)
-        return bad_int(s, S, 40, "i_kernelcorrection", ii->i_kernelcorrection,
-                       "kernel corrections are not supported");
+    if (ii->i_kernelcorrection < 0 || ii->i_kernelcorrection > 2)
+        return bad_int(s, E, 40, "i_kernelcorrection", ii->i_kernelcorrection,
+                       "must be 0, 1 (KC) or 2 (KGC)");
     if (ii->iRiemannSolver != 0 && !(ii->iRiemannSolver == 2 && ii->IBC == 2))
         return bad_int(s, S, 41, "iRiemannSolver", ii->iRiemannSolver,
                        "Riemann solvers are not supported");
@@ -106,5 +108,17 @@ int check_indat_2d(struct sph_state *s)
     if (ii->IBC == 2 && ii->ndt_DBCPerform < 1)
         return bad_int(s, E, 47, "ndt_DBCPerform", ii->ndt_DBCPerform,
                        "must be at least 1 with dynamic boundaries");
+    /* legacy behaviours kept, one note: line each, as legacy_f's
+     * (riemann-and-corrections.md 3.3, 10, 11 items 12 and 13) */
+    if (ii->i_kernelcorrection == 2 && ii->IBC != 1)
+        printf("note: KGC with dynamic boundaries: boundary particles keep "
+               "the uncorrected kernel gradient, so the pair terms are not "
+               "antisymmetric (riemann-and-corrections.md 3.3, 11 item "
+               "13)\n");
+    if (ii->i_vort == 1)
+        printf("note: vorticity output: the vorticity of DETPART goes to "
+               "MovingBodyHistory.out and of EPART to fort.34, stale copies "
+               "of the last PART step's (riemann-and-corrections.md 10, 11 "
+               "item 12)\n");
     return MSPH_OK;
 }

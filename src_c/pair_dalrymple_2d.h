@@ -9,12 +9,13 @@
 #include "pair_prepare.h"
 #include "viscosity_2d.h"
 
+/* the pair with the kernel correction kcor (enum sph_kercor) */
 static inline __attribute__((always_inline)) void
-pair_dalrymple_2d(struct sph_state *s, struct sph_visit_acc *acc, int i, int j,
-                  xz_t drx, xz_t drz, float rr2)
+pair_dalrymple_kercor(struct sph_state *s, struct sph_visit_acc *acc, int i,
+                      int j, xz_t drx, xz_t drz, float rr2, int kcor)
 {
     struct sph_pair q;
-    float pmp = pair_prepare(s, &q, i, j, drx, drz, rr2);
+    float pmp = pair_prepare(s, &q, i, j, drx, drz, rr2, kcor);
     pair_monitor(acc, &q);
     pair_pressure(s, &q, pmp);
     if (s->ii->i_viscos == 3)
@@ -28,6 +29,28 @@ pair_dalrymple_2d(struct sph_state *s, struct sph_visit_acc *acc, int i, int j,
     if (s->si->iSnapshot == 1 && s->ii->i_vort == 1 && i > s->ii->nb &&
         j > s->ii->nb)
         pair_vorticity(s, &q);
+}
+
+/* the pair functions (sph_pair_fn) of the three kernel corrections */
+static inline __attribute__((always_inline)) void
+pair_dalrymple_2d(struct sph_state *s, struct sph_visit_acc *acc, int i, int j,
+                  xz_t drx, xz_t drz, float rr2)
+{
+    pair_dalrymple_kercor(s, acc, i, j, drx, drz, rr2, SPH_KERCOR_NONE);
+}
+
+static inline __attribute__((always_inline)) void
+pair_dalrymple_kc_2d(struct sph_state *s, struct sph_visit_acc *acc, int i,
+                     int j, xz_t drx, xz_t drz, float rr2)
+{
+    pair_dalrymple_kercor(s, acc, i, j, drx, drz, rr2, SPH_KERCOR_KC);
+}
+
+static inline __attribute__((always_inline)) void
+pair_dalrymple_kgc_2d(struct sph_state *s, struct sph_visit_acc *acc, int i,
+                      int j, xz_t drx, xz_t drz, float rr2)
+{
+    pair_dalrymple_kercor(s, acc, i, j, drx, drz, rr2, SPH_KERCOR_KGC);
 }
 
 #endif /* MSPH_PAIR_DALRYMPLE_2D_H */

@@ -26,21 +26,22 @@ static inline void pair_pressure_bodies(struct sph_state *s,
         s->az[i] = s->az[i] - s->pm[j] * pmp * q->frz * s->pm[i];
     }
     if (j > nb) {
-        s->ax[j] = s->ax[j] + s->pm[i] * pmp * q->frx;
-        s->az[j] = s->az[j] + s->pm[i] * pmp * q->frz;
+        s->ax[j] = s->ax[j] + s->pm[i] * pmp * q->frxj;
+        s->az[j] = s->az[j] + s->pm[i] * pmp * q->frzj;
     } else if (j > nbfm) {
-        s->ax[j] = s->ax[j] + s->pm[i] * pmp * q->frx * s->pm[j];
-        s->az[j] = s->az[j] + s->pm[i] * pmp * q->frz * s->pm[j];
+        s->ax[j] = s->ax[j] + s->pm[i] * pmp * q->frxj * s->pm[j];
+        s->az[j] = s->az[j] + s->pm[i] * pmp * q->frzj * s->pm[j];
     }
 }
 
+/* the pair with the kernel correction kcor (none or KC: check_indat_2d
+ * refuses KGC with floating bodies) */
 static inline __attribute__((always_inline)) void
-pair_dalrymple_floatingbodies_2d(struct sph_state *s,
-                                 struct sph_visit_acc *acc, int i, int j,
-                                 xz_t drx, xz_t drz, float rr2)
+pair_dalrymple_fb_kercor(struct sph_state *s, struct sph_visit_acc *acc, int i,
+                         int j, xz_t drx, xz_t drz, float rr2, int kcor)
 {
     struct sph_pair q;
-    float pmp = pair_prepare(s, &q, i, j, drx, drz, rr2);
+    float pmp = pair_prepare(s, &q, i, j, drx, drz, rr2, kcor);
     pair_monitor(acc, &q);
     pair_pressure_bodies(s, &q, pmp);
     if (s->ii->i_viscos == 3)
@@ -54,6 +55,22 @@ pair_dalrymple_floatingbodies_2d(struct sph_state *s,
     if (s->si->iSnapshot == 1 && s->ii->i_vort == 1 && i > s->ii->nb &&
         j > s->ii->nb)
         pair_vorticity(s, &q);
+}
+
+/* the pair functions (sph_pair_fn) of the three kernel corrections */
+static inline __attribute__((always_inline)) void
+pair_dalrymple_floatingbodies_2d(struct sph_state *s, struct sph_visit_acc *acc,
+                                 int i, int j, xz_t drx, xz_t drz, float rr2)
+{
+    pair_dalrymple_fb_kercor(s, acc, i, j, drx, drz, rr2, SPH_KERCOR_NONE);
+}
+
+static inline __attribute__((always_inline)) void
+pair_dalrymple_floatingbodies_kc_2d(struct sph_state *s,
+                                    struct sph_visit_acc *acc, int i, int j,
+                                    xz_t drx, xz_t drz, float rr2)
+{
+    pair_dalrymple_fb_kercor(s, acc, i, j, drx, drz, rr2, SPH_KERCOR_KC);
 }
 
 #endif /* MSPH_PAIR_DALRYMPLE_FLOATINGBODIES_2D_H */

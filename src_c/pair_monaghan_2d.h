@@ -11,22 +11,24 @@
 #include "pair_prepare.h"
 #include "viscosity_2d.h"
 
-/* wall friction factor (V_f nu_w) (r.grad W)/(r^2 + eta^2) of fluid f */
+/* wall friction factor (V_f nu_w) (r.grad W)/(r^2 + eta^2) of fluid f,
+ * with f's kernel gradient (gx, gz) */
 static inline float pair_wall_friction(const struct sph_state *s,
-                                       const struct sph_pair *q, int f)
+                                       const struct sph_pair *q, int f,
+                                       float gx, float gz)
 {
-    return (
-        float)(s->pVol[f] * s->ir->visc_wall *
-               ((q->drx * q->frx + q->drz * q->frz) / (q->rr2 + s->cr->eta2)));
+    return (float)(s->pVol[f] * s->ir->visc_wall *
+                   ((q->drx * gx + q->drz * gz) / (q->rr2 + s->cr->eta2)));
 }
 
+/* the pair with the kernel correction kcor (enum sph_kercor) */
 static inline __attribute__((always_inline)) void
-pair_monaghan_2d(struct sph_state *s, struct sph_visit_acc *acc, int i, int j,
-                 xz_t drx, xz_t drz, float rr2)
+pair_monaghan_kercor(struct sph_state *s, struct sph_visit_acc *acc, int i,
+                     int j, xz_t drx, xz_t drz, float rr2, int kcor)
 {
     struct sph_pair q;
     int nb = s->ii->nb;
-    float pmp = pair_prepare(s, &q, i, j, drx, drz, rr2);
+    float pmp = pair_prepare(s, &q, i, j, drx, drz, rr2, kcor);
     pair_monitor(acc, &q);
     float fxbp, fzbp, tau_w;
     if (i > nb && j > nb) {
@@ -45,17 +47,39 @@ pair_monaghan_2d(struct sph_state *s, struct sph_visit_acc *acc, int i, int j,
         monaghanbc_2d(s, i, j, drx, drz, q.dux, q.dwz, &fxbp, &fzbp);
         s->ax[i] = s->ax[i] + fxbp;
         s->az[i] = s->az[i] + fzbp;
-        tau_w = pair_wall_friction(s, &q, i);
+        tau_w = pair_wall_friction(s, &q, i, q.frx, q.frz);
         s->ax[i] = s->ax[i] + tau_w * q.dux;
         s->az[i] = s->az[i] + tau_w * q.dwz;
     } else {
         monaghanbc_2d(s, j, i, -drx, -drz, -q.dux, -q.dwz, &fxbp, &fzbp);
         s->ax[j] = s->ax[j] + fxbp;
         s->az[j] = s->az[j] + fzbp;
-        tau_w = pair_wall_friction(s, &q, j);
+        tau_w = pair_wall_friction(s, &q, j, q.frxj, q.frzj);
         s->ax[j] = s->ax[j] - tau_w * q.dux;
         s->az[j] = s->az[j] - tau_w * q.dwz;
     }
+}
+
+/* the pair functions (sph_pair_fn) of the three kernel corrections */
+static inline __attribute__((always_inline)) void
+pair_monaghan_2d(struct sph_state *s, struct sph_visit_acc *acc, int i, int j,
+                 xz_t drx, xz_t drz, float rr2)
+{
+    pair_monaghan_kercor(s, acc, i, j, drx, drz, rr2, SPH_KERCOR_NONE);
+}
+
+static inline __attribute__((always_inline)) void
+pair_monaghan_kc_2d(struct sph_state *s, struct sph_visit_acc *acc, int i,
+                    int j, xz_t drx, xz_t drz, float rr2)
+{
+    pair_monaghan_kercor(s, acc, i, j, drx, drz, rr2, SPH_KERCOR_KC);
+}
+
+static inline __attribute__((always_inline)) void
+pair_monaghan_kgc_2d(struct sph_state *s, struct sph_visit_acc *acc, int i,
+                     int j, xz_t drx, xz_t drz, float rr2)
+{
+    pair_monaghan_kercor(s, acc, i, j, drx, drz, rr2, SPH_KERCOR_KGC);
 }
 
 #endif /* MSPH_PAIR_MONAGHAN_2D_H */

@@ -64,7 +64,7 @@ pair_fb_wall(struct sph_state *s, const struct sph_pair *q, int f, int b,
                                      -q->dwz, &fxbp, &fzbp);
     s->ax[f] = s->ax[f] + fxbp;
     s->az[f] = s->az[f] + fzbp;
-    float tau_w = pair_wall_friction(s, q, f);
+    float tau_w = pair_wall_friction(s, q, f, q->frx, q->frz);
     if (sgn > 0.0f) {
         s->ax[f] = s->ax[f] + tau_w * q->dux;
         s->az[f] = s->az[f] + tau_w * q->dwz;
@@ -77,9 +77,9 @@ pair_fb_wall(struct sph_state *s, const struct sph_pair *q, int f, int b,
     float mf = s->pm[f];
     s->ax[b] = s->ax[b] - fxbp * mf;
     s->az[b] = s->az[b] - fzbp * mf;
-    float tau_b = (float)(vb * s->ir->visc_wall *
-                          ((q->drx * q->frx + q->drz * q->frz) /
-                           (q->rr2 + s->cr->eta2)));
+    float tau_b =
+        (float)(vb * s->ir->visc_wall *
+                ((q->drx * q->frx + q->drz * q->frz) / (q->rr2 + s->cr->eta2)));
     if (sgn > 0.0f) {
         s->ax[b] = s->ax[b] - tau_b * q->dux * mf;
         s->az[b] = s->az[b] - tau_b * q->dwz * mf;
@@ -117,14 +117,16 @@ static inline void pair_fb_contact(struct sph_state *s,
     }
 }
 
+/* the pair with the kernel correction kcor (none or KC: check_indat_2d
+ * refuses KGC with floating bodies, so G_j = G_i = F here) */
 static inline __attribute__((always_inline)) void
 pair_monaghan_floatingbodies_2d(struct sph_state *s, struct sph_visit_acc *acc,
                                 int i, int j, xz_t drx, xz_t drz, float rr2,
-                                int iself)
+                                int iself, int kcor)
 {
     struct sph_pair q;
     int nb = s->ii->nb;
-    float pmp = pair_prepare(s, &q, i, j, drx, drz, rr2);
+    float pmp = pair_prepare(s, &q, i, j, drx, drz, rr2, kcor);
     pair_monitor(acc, &q);
     if (i > nb && j > nb)
         pair_fb_fluid(s, &q, pmp, iself);
@@ -142,7 +144,8 @@ pair_monaghan_floatingbodies_celij_2d(struct sph_state *s,
                                       struct sph_visit_acc *acc, int i, int j,
                                       xz_t drx, xz_t drz, float rr2)
 {
-    pair_monaghan_floatingbodies_2d(s, acc, i, j, drx, drz, rr2, 0);
+    pair_monaghan_floatingbodies_2d(s, acc, i, j, drx, drz, rr2, 0,
+                                    SPH_KERCOR_NONE);
 }
 
 static inline __attribute__((always_inline)) void
@@ -150,7 +153,27 @@ pair_monaghan_floatingbodies_self_2d(struct sph_state *s,
                                      struct sph_visit_acc *acc, int i, int j,
                                      xz_t drx, xz_t drz, float rr2)
 {
-    pair_monaghan_floatingbodies_2d(s, acc, i, j, drx, drz, rr2, 1);
+    pair_monaghan_floatingbodies_2d(s, acc, i, j, drx, drz, rr2, 1,
+                                    SPH_KERCOR_NONE);
+}
+
+/* the same with the kernel correction (KC) */
+static inline __attribute__((always_inline)) void
+pair_monaghan_floatingbodies_kc_celij_2d(struct sph_state *s,
+                                         struct sph_visit_acc *acc, int i,
+                                         int j, xz_t drx, xz_t drz, float rr2)
+{
+    pair_monaghan_floatingbodies_2d(s, acc, i, j, drx, drz, rr2, 0,
+                                    SPH_KERCOR_KC);
+}
+
+static inline __attribute__((always_inline)) void
+pair_monaghan_floatingbodies_kc_self_2d(struct sph_state *s,
+                                        struct sph_visit_acc *acc, int i, int j,
+                                        xz_t drx, xz_t drz, float rr2)
+{
+    pair_monaghan_floatingbodies_2d(s, acc, i, j, drx, drz, rr2, 1,
+                                    SPH_KERCOR_KC);
 }
 
 #endif /* MSPH_PAIR_MONAGHAN_FLOATINGBODIES_2D_H */

@@ -2,6 +2,8 @@
  * treatments (spec algorithm.md 17.5 steps 3-8): velocity difference,
  * kernel, mean density, sound speed, v.r, the pair's term of the viscous
  * time-step monitor and the pressure term P with the tensile correction;
+ * the kernel correction kcor (riemann-and-corrections.md 2, 3.2: the KC
+ * sums, the KGC gradients G_i, G_j), a constant of each inlined copy;
  * the pair's viscosity; the monitor's running maximum over a visit.  Used
  * by the inline pair functions pair_dalrymple_2d and pair_monaghan_2d and
  * their visits (celij_bc_*, self_bc_*). */
@@ -12,14 +14,18 @@
 
 #include "cell_visit.h"
 #include "kernel_2d.h"
+#include "kernel_correction_kc_2d.h"
+#include "kernel_correction_kgc_2d.h"
 #include "pair_viscosity_2d.h"
 #include "sph_pair.h"
+#include "sph_pass.h"
 #include "sph_state.h"
 
-/* fills q for the pair (i, j) at separation (drx, drz), rr2; returns P */
+/* fills q for the pair (i, j) at separation (drx, drz), rr2 with the
+ * kernel correction kcor (enum sph_kercor); returns P */
 static inline __attribute__((always_inline)) float
 pair_prepare(struct sph_state *s, struct sph_pair *q, int i, int j, xz_t drx,
-             xz_t drz, float rr2)
+             xz_t drz, float rr2, int kcor)
 {
     q->i = i;
     q->j = j;
@@ -29,6 +35,12 @@ pair_prepare(struct sph_state *s, struct sph_pair *q, int i, int j, xz_t drx,
     q->dux = s->up[i] - s->up[j];
     q->dwz = s->wp[i] - s->wp[j];
     kernel_2d(s, drx, drz, rr2, &q->frx, &q->frz, &q->wab);
+    q->frxj = q->frx;
+    q->frzj = q->frz;
+    if (kcor == SPH_KERCOR_KC)
+        kernel_correction_kc_2d(s, i, j, q->wab);
+    else if (kcor == SPH_KERCOR_KGC)
+        kernel_correction_kgc_2d(s, i, j, &q->frx, &q->frz, &q->frxj, &q->frzj);
     q->rhobar = 0.5f * (s->rhop[i] + s->rhop[j]);
     q->robar = 2.0f / (s->rhop[i] + s->rhop[j]);
     q->cbar = 0.5f * (s->cs[i] + s->cs[j]);
@@ -93,8 +105,8 @@ static inline void pair_gradients(struct sph_state *s, const struct sph_pair *q)
     s->dudz[i] = s->dudz[i] - q->dux * gz;
     s->dwdx[i] = s->dwdx[i] - q->dwz * gx;
     s->dwdz[i] = s->dwdz[i] - q->dwz * gz;
-    gx = s->pVol[i] * q->frx;
-    gz = s->pVol[i] * q->frz;
+    gx = s->pVol[i] * q->frxj;
+    gz = s->pVol[i] * q->frzj;
     s->dudx[j] = s->dudx[j] - q->dux * gx;
     s->dudz[j] = s->dudz[j] - q->dux * gz;
     s->dwdx[j] = s->dwdx[j] - q->dwz * gx;
@@ -108,8 +120,8 @@ static inline void pair_pressure(struct sph_state *s, const struct sph_pair *q,
     int i = q->i, j = q->j;
     s->ax[i] = s->ax[i] - s->pm[j] * pmp * q->frx;
     s->az[i] = s->az[i] - s->pm[j] * pmp * q->frz;
-    s->ax[j] = s->ax[j] + s->pm[i] * pmp * q->frx;
-    s->az[j] = s->az[j] + s->pm[i] * pmp * q->frz;
+    s->ax[j] = s->ax[j] + s->pm[i] * pmp * q->frxj;
+    s->az[j] = s->az[j] + s->pm[i] * pmp * q->frzj;
 }
 
 /* thermal energy rates (17.5 step 12) */
@@ -118,7 +130,7 @@ static inline void pair_energy(struct sph_state *s, const struct sph_pair *q,
 {
     int i = q->i, j = q->j;
     float eni = 0.5f * pmp * (q->frx * q->dux + q->frz * q->dwz);
-    float enj = 0.5f * pmp * (q->frx * q->dux + q->frz * q->dwz);
+    float enj = 0.5f * pmp * (q->frxj * q->dux + q->frzj * q->dwz);
     s->aTE[i] = s->aTE[i] + s->pm[j] * (eni + termi);
     s->aTE[j] = s->aTE[j] + s->pm[i] * (enj + termj);
 }
@@ -129,8 +141,9 @@ static inline void pair_continuity(struct sph_state *s,
 {
     int i = q->i, j = q->j;
     float dvgw = q->dux * q->frx + q->dwz * q->frz;
+    float dvgwj = q->dux * q->frxj + q->dwz * q->frzj;
     s->ar[i] = s->ar[i] + s->pm[j] * dvgw;
-    s->ar[j] = s->ar[j] + s->pm[i] * dvgw;
+    s->ar[j] = s->ar[j] + s->pm[i] * dvgwj;
 }
 
 /* XSPH sums (17.5 step 14) */
@@ -153,8 +166,8 @@ static inline void pair_vorticity(struct sph_state *s, const struct sph_pair *q)
     s->vort_a[i] = s->vort_a[i] + q->dwz * q->frx * vki;
     s->vort_b[i] = s->vort_b[i] + q->dux * q->frz * vki;
     float vkj = s->pm[i] / s->rhop[j];
-    s->vort_a[j] = s->vort_a[j] + q->dwz * q->frx * vkj;
-    s->vort_b[j] = s->vort_b[j] + q->dux * q->frz * vkj;
+    s->vort_a[j] = s->vort_a[j] + q->dwz * q->frxj * vkj;
+    s->vort_b[j] = s->vort_b[j] + q->dux * q->frzj * vkj;
 }
 
 #endif /* MSPH_PAIR_PREPARE_H */

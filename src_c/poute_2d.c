@@ -2,10 +2,11 @@
  * x, z, u, w, rho, p, m; one list-directed DT line (time, dt1, dt2,
  * dtnew); Floating_Bodies.RESTART (the flag, nbfm and the bodies'
  * current state, list-directed; "0 / 0" without bodies); VORT = one E16.8 per
- * particle, 0 for boundary particles (spec file-formats.md 3.1-3.3, 3.6;
- * twin of legacy_f/poute_2D.f).  File names are I4.4-numbered like the
- * legacy's ("****" above 9999).  Whole files appear at once (atomic_file);
- * the DT line is appended in one write. */
+ * particle, 0 for boundary particles, with DETPART and EPART the legacy's
+ * stray copies (riemann-and-corrections.md 10) (spec
+ * file-formats.md 3.1-3.3, 3.6; twin of legacy_f/poute_2D.f).  File names are
+ * I4.4-numbered like the legacy's ("****" above 9999).  Whole files appear at
+ * once (atomic_file); the DT line is appended in one write. */
 #include "poute_2d.h"
 
 #include <stdio.h>
@@ -48,19 +49,37 @@ static int write_particles(struct sph_state *s, const char *name)
     return atomic_close(&f, &s->err);
 }
 
-static int write_vorticity(struct sph_state *s, const char *name)
+/* the np vorticity lines */
+static void vorticity_lines(const struct sph_state *s, FILE *fp)
 {
-    atomic_file f;
-    if (atomic_open(&f, name, &s->err) != MSPH_OK)
-        return s->err.status;
-    FILE *fp = f.fp;
     char field[17];
     for (int i = 1; i <= s->ii->np; i++) {
         float w = i <= s->ii->nb ? 0.0f : s->vort_a[i] - s->vort_b[i];
         fort_e16_8(w, field);
         fprintf(fp, "%s\n", field);
     }
+}
+
+static int write_vorticity(struct sph_state *s, const char *name)
+{
+    atomic_file f;
+    if (atomic_open(&f, name, &s->err) != MSPH_OK)
+        return s->err.status;
+    vorticity_lines(s, f.fp);
     return atomic_close(&f, &s->err);
+}
+
+/* a DETPART's vorticity, appended to MovingBodyHistory.out as the legacy
+ * writes it (riemann-and-corrections.md 10) */
+static int append_vorticity(struct sph_state *s, const char *name)
+{
+    FILE *fp = fopen(name, "a");
+    if (fp == NULL)
+        return io_error(s, name, "cannot append to the file");
+    vorticity_lines(s, fp);
+    if (fclose(fp) != 0)
+        return io_error(s, name, "write error");
+    return MSPH_OK;
 }
 
 /* one list-directed record of n REAL*4 values */
@@ -146,10 +165,19 @@ int poute_2d(struct sph_state *s, int ikind)
     if (fclose(fp) != 0)
         return io_error(s, "DT", "write error");
 
-    if (ikind == 1 && s->ii->i_vort == 1) {
+    /* the vorticity: VORT_<ngrab> with PART; the legacy's stray copies
+     * with DETPART (MovingBodyHistory.out) and EPART (fort.34)
+     * (riemann-and-corrections.md 10, 11 item 12) */
+    if (s->ii->i_vort == 1) {
         char vname[40];
         numbered(vname, sizeof vname, "VORT_", s->si->ngrab);
-        if ((st = write_vorticity(s, vname)) != MSPH_OK)
+        if (ikind == 1)
+            st = write_vorticity(s, vname);
+        else if (ikind == 2)
+            st = append_vorticity(s, "MovingBodyHistory.out");
+        else
+            st = write_vorticity(s, "fort.34");
+        if (st != MSPH_OK)
             return st;
     }
 

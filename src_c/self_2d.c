@@ -7,11 +7,12 @@
 #include "color_cal_selfij.h"
 #include "div_cal_selfij.h"
 #include "norm_cal_selfij.h"
+#include "pre_self_kgc_2d.h"
 #include "pre_self_mls_2d.h"
 #include "pre_self_shepard_2d.h"
 #include "self_bc_dalrymple_2d.h"
-#include "self_bc_monaghan_2d.h"
 #include "self_bc_dalrymple_floatingbodies_2d.h"
+#include "self_bc_monaghan_2d.h"
 #include "self_bc_monaghan_floatingbodies_2d.h"
 
 void self_2d(struct sph_state *s, int iwhat, int j1, int kind_p1,
@@ -36,6 +37,8 @@ void self_2d(struct sph_state *s, int iwhat, int j1, int kind_p1,
         norm_cal_selfij(s, j1);
     } else if (iwhat == SPH_PASS_CURVATURE) {
         div_cal_selfij(s, j1);
+    } else if (iwhat == SPH_PASS_KGC) {
+        pre_self_kgc_2d(s, j1, kind_p1, ini_kind_p2);
     } else { /* SPH_PASS_ADHESION */
         coh_cal_selfij(s, j1, kind_p1);
     }

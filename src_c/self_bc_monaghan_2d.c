@@ -11,6 +11,13 @@ void self_bc_monaghan_2d(struct sph_state *s, int j1, int kind_p1,
 {
     (void)ini_kind_p2; /* the partner of a same-cell visit is fluid */
     struct sph_visit_acc acc = pair_visit_start();
-    visit_same_cell(s, &acc, j1, kind_p1, pair_monaghan_2d);
+    /* the kernel correction selects the pair function (sph_pass.h) */
+    int kcor = s->ii->i_kernelcorrection;
+    if (kcor == SPH_KERCOR_KGC)
+        visit_same_cell(s, &acc, j1, kind_p1, pair_monaghan_kgc_2d);
+    else if (kcor == SPH_KERCOR_KC)
+        visit_same_cell(s, &acc, j1, kind_p1, pair_monaghan_kc_2d);
+    else
+        visit_same_cell(s, &acc, j1, kind_p1, pair_monaghan_2d);
     pair_visit_end(s, &acc);
 }

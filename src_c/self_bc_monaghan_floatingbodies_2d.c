@@ -10,12 +10,24 @@
 #include "pair_monaghan_floatingbodies_2d.h"
 
 void self_bc_monaghan_floatingbodies_2d(struct sph_state *s, int j1,
-                                   int kind_p1, int ini_kind_p2)
+                                        int kind_p1, int ini_kind_p2)
 {
     (void)ini_kind_p2; /* the partners of a same-cell visit are fixed */
     struct sph_visit_acc acc = pair_visit_start();
-    if (kind_p1 == 1)
-        visit_same_cell_boundary(s, &acc, j1, pair_monaghan_floatingbodies_self_2d);
-    visit_same_cell(s, &acc, j1, kind_p1, pair_monaghan_floatingbodies_self_2d);
+    /* the kernel correction selects the pair function (sph_pass.h; no KGC
+     * with floating bodies) */
+    if (s->ii->i_kernelcorrection == SPH_KERCOR_KC) {
+        if (kind_p1 == 1)
+            visit_same_cell_boundary(s, &acc, j1,
+                                     pair_monaghan_floatingbodies_kc_self_2d);
+        visit_same_cell(s, &acc, j1, kind_p1,
+                        pair_monaghan_floatingbodies_kc_self_2d);
+    } else {
+        if (kind_p1 == 1)
+            visit_same_cell_boundary(s, &acc, j1,
+                                     pair_monaghan_floatingbodies_self_2d);
+        visit_same_cell(s, &acc, j1, kind_p1,
+                        pair_monaghan_floatingbodies_self_2d);
+    }
     pair_visit_end(s, &acc);
 }

@@ -13,21 +13,23 @@
 
 struct sph_pair {
     int i, j;
-    xz_t drx, drz;  /* x_i - x_j (XZ kind) */
-    float rr2;      /* squared distance */
-    float dux, dwz; /* u_i - u_j, w_i - w_j */
-    float frx, frz; /* grad_i W */
-    float wab;      /* W */
-    float rhobar;   /* (rho_i + rho_j)/2 */
-    float robar;    /* 2/(rho_i + rho_j) */
-    float cbar;     /* (c_i + c_j)/2 */
-    float dot;      /* (x_i - x_j).(v_i - v_j) */
-    float visc;     /* the pair's viscosity coefficient (alpha or nu):
-                       the run's, or pair_viscosity_2d's when the Micro-SPH
-                       phases' differ (legacy_f: visc_pair) */
-    float visc_dt;  /* dot/(rr2 + eta2): this pair's term of the viscous
-                       time-step monitor (algorithm.md 5.4; legacy_f
-                       takes the running maximum in visc_dt) */
+    xz_t drx, drz;    /* x_i - x_j (XZ kind) */
+    float rr2;        /* squared distance */
+    float dux, dwz;   /* u_i - u_j, w_i - w_j */
+    float frx, frz;   /* grad_i W: the kernel's, under KGC G_i */
+    float frxj, frzj; /* the gradient for j: (frx, frz), under KGC G_j
+                         (riemann-and-corrections.md 3.2) */
+    float wab;        /* W */
+    float rhobar;     /* (rho_i + rho_j)/2 */
+    float robar;      /* 2/(rho_i + rho_j) */
+    float cbar;       /* (c_i + c_j)/2 */
+    float dot;        /* (x_i - x_j).(v_i - v_j) */
+    float visc;       /* the pair's viscosity coefficient (alpha or nu):
+                         the run's, or pair_viscosity_2d's when the Micro-SPH
+                         phases' differ (legacy_f: visc_pair) */
+    float visc_dt;    /* dot/(rr2 + eta2): this pair's term of the viscous
+                         time-step monitor (algorithm.md 5.4; legacy_f
+                         takes the running maximum in visc_dt) */
 };
 
 #endif /* MSPH_SPH_PAIR_H */

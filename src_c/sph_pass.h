@@ -14,7 +14,19 @@ enum sph_pass {
     SPH_PASS_COLOUR = 5,      /* Micro-SPH colour */
     SPH_PASS_NORMAL = 6,      /* colour gradient, the normal */
     SPH_PASS_CURVATURE = 7,   /* curvature sums */
-    SPH_PASS_ADHESION = 8     /* wall adhesion and fluid cohesion */
+    SPH_PASS_ADHESION = 8,    /* wall adhesion and fluid cohesion */
+    SPH_PASS_KGC = 9          /* ac_kgc_2d: the KGC matrix pass
+                                 (riemann-and-corrections.md 3.1) */
+};
+
+/* the kernel correction of the force pass (INDAT line 40,
+ * riemann-and-corrections.md 2, 3): each force visit selects its pair
+ * function by it once, so that the value is a constant of each inlined
+ * pair loop and the loop without correction is the one it always was */
+enum sph_kercor {
+    SPH_KERCOR_NONE = 0, /* none */
+    SPH_KERCOR_KC = 1,   /* kernel correction (of the XSPH term) */
+    SPH_KERCOR_KGC = 2   /* kernel-gradient correction */
 };
 
 /* the passes over fluid pairs only: no boundary particle takes part, so

@@ -5,7 +5,9 @@
 void viscosity_laminar_2d(struct sph_state *s, const struct sph_pair *q,
                           float *termi, float *termj)
 {
-    float k = viscosity_laminar_factor(s, q);
-    *termi = viscosity_laminar_apply(s, q, k);
-    *termj = -(0.5f * k * (q->dux * q->dux + q->dwz * q->dwz));
+    float ki = viscosity_laminar_factor(s, q, q->frx, q->frz);
+    float kj = viscosity_laminar_factor(s, q, q->frxj, q->frzj);
+    viscosity_laminar_apply(s, q, ki, kj);
+    *termi = viscosity_laminar_term(q, ki);
+    *termj = viscosity_laminar_term(q, kj);
 }

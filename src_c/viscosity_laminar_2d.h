@@ -9,26 +9,33 @@
 void viscosity_laminar_2d(struct sph_state *s, const struct sph_pair *q,
                           float *termi, float *termj);
 
-/* the laminar factor K of the pair (formed in the XZ kind, stored once in
- * single), shared with viscosity_laminar_sps_2d */
+/* the laminar factor K of the pair with the gradient (gx, gz) (formed in
+ * the XZ kind, stored once in single), shared with viscosity_laminar_sps_2d;
+ * K_i with (frx, frz), K_j with (frxj, frzj) (riemann-and-corrections.md
+ * 3.2) */
 static inline float viscosity_laminar_factor(const struct sph_state *s,
-                                             const struct sph_pair *q)
+                                             const struct sph_pair *q, float gx,
+                                             float gz)
 {
-    return (
-        float)(2.0f * q->visc * q->robar *
-               ((q->drx * q->frx + q->drz * q->frz) / (q->rr2 + s->cr->eta2)));
+    return (float)(2.0f * q->visc * q->robar *
+                   ((q->drx * gx + q->drz * gz) / (q->rr2 + s->cr->eta2)));
 }
 
-/* adds the laminar accelerations of factor k to i and j and returns the
- * energy term -K/2 |dv|^2 */
-static inline float viscosity_laminar_apply(struct sph_state *s,
-                                            const struct sph_pair *q, float k)
+/* adds the laminar accelerations of factors ki, kj to i and j */
+static inline void viscosity_laminar_apply(struct sph_state *s,
+                                           const struct sph_pair *q, float ki,
+                                           float kj)
 {
     int i = q->i, j = q->j;
-    s->ax[i] = s->ax[i] + s->pm[j] * k * q->dux;
-    s->az[i] = s->az[i] + s->pm[j] * k * q->dwz;
-    s->ax[j] = s->ax[j] - s->pm[i] * k * q->dux;
-    s->az[j] = s->az[j] - s->pm[i] * k * q->dwz;
+    s->ax[i] = s->ax[i] + s->pm[j] * ki * q->dux;
+    s->az[i] = s->az[i] + s->pm[j] * ki * q->dwz;
+    s->ax[j] = s->ax[j] - s->pm[i] * kj * q->dux;
+    s->az[j] = s->az[j] - s->pm[i] * kj * q->dwz;
+}
+
+/* the energy term -K/2 |dv|^2 of factor k */
+static inline float viscosity_laminar_term(const struct sph_pair *q, float k)
+{
     return -(0.5f * k * (q->dux * q->dux + q->dwz * q->dwz));
 }
 

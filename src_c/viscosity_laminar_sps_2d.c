@@ -1,6 +1,7 @@
 /* viscosity_laminar_sps_2d.c -- SPS stress (tau/rho of correct_2d) and
  * laminar viscosity (spec algorithm.md 5.5, 17.7; twin of
- * legacy_f/viscosity_laminar+SPS_2D.f). */
+ * legacy_f/viscosity_laminar+SPS_2D.f); j's terms with j's gradient
+ * (riemann-and-corrections.md 3.2). */
 #include "viscosity_laminar_sps_2d.h"
 
 #include "viscosity_laminar_2d.h"
@@ -14,14 +15,18 @@ void viscosity_laminar_sps_2d(struct sph_state *s, const struct sph_pair *q,
     float taup_zz = s->tau_zz[i] + s->tau_zz[j];
     float sps_x = taup_xx * q->frx + taup_xz * q->frz;
     float sps_z = taup_xz * q->frx + taup_zz * q->frz;
+    float spsj_x = taup_xx * q->frxj + taup_xz * q->frzj;
+    float spsj_z = taup_xz * q->frxj + taup_zz * q->frzj;
     s->ax[i] = s->ax[i] + s->pm[j] * sps_x;
     s->az[i] = s->az[i] + s->pm[j] * sps_z;
-    s->ax[j] = s->ax[j] - s->pm[i] * sps_x;
-    s->az[j] = s->az[j] - s->pm[i] * sps_z;
+    s->ax[j] = s->ax[j] - s->pm[i] * spsj_x;
+    s->az[j] = s->az[j] - s->pm[i] * spsj_z;
 
-    float k = viscosity_laminar_factor(s, q);
-    float lam = viscosity_laminar_apply(s, q, k);
-    float sps_e = 0.5f * (q->dux * sps_x + q->dwz * sps_z);
-    *termi = lam - sps_e;
-    *termj = lam - sps_e;
+    float ki = viscosity_laminar_factor(s, q, q->frx, q->frz);
+    float kj = viscosity_laminar_factor(s, q, q->frxj, q->frzj);
+    viscosity_laminar_apply(s, q, ki, kj);
+    *termi = viscosity_laminar_term(q, ki) -
+             0.5f * (q->dux * sps_x + q->dwz * sps_z);
+    *termj = viscosity_laminar_term(q, kj) -
+             0.5f * (q->dux * spsj_x + q->dwz * spsj_z);
 }

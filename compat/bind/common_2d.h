@@ -71,6 +71,10 @@ struct common_bodies_nb {
     SPH_BODIES_NB(SPH_MEMBER)
 };
 
+struct common_kercor_r {
+    SPH_KERCOR_R(SPH_MEMBER)
+};
+
 /* the COMMON blocks themselves: extern struct sph_indat_i indat_i_; ...
  * extern struct common_part_xz part_xz_; ... (every block of SPH_BLOCKS) */
 #define COMMON_EXTERN_SCALAR(block, member, LIST)                              \

@@ -10,20 +10,18 @@
 #include "fortran_names.h"
 #include "viscosity_args.h"
 
-void FORTRAN_NAME(viscosity_laminar_sps_2d)(int *i, int *j, xz_t *drx,
-                                            xz_t *drz, float *rr2, float *dux,
-                                            float *dwz, float *frx, float *frz,
-                                            float *dot, float *rhobar,
-                                            float *robar, float *cbar,
-                                            float *termi, float *termj);
+void FORTRAN_NAME(viscosity_laminar_sps_2d)(
+    int *i, int *j, xz_t *drx, xz_t *drz, float *rr2, float *dux, float *dwz,
+    float *frx, float *frz, float *frxj, float *frzj, float *dot, float *rhobar,
+    float *robar, float *cbar, float *termi, float *termj);
 
 __attribute__((weak)) void FORTRAN_NAME(viscosity_laminar_sps_2d)(
     int *i, int *j, xz_t *drx, xz_t *drz, float *rr2, float *dux, float *dwz,
-    float *frx, float *frz, float *dot, float *rhobar, float *robar,
-    float *cbar, float *termi, float *termj)
+    float *frx, float *frz, float *frxj, float *frzj, float *dot, float *rhobar,
+    float *robar, float *cbar, float *termi, float *termj)
 {
     struct sph_pair q = viscosity_pair(i, j, drx, drz, rr2, dux, dwz, frx, frz,
-                                       dot, rhobar, robar, cbar);
+                                       frxj, frzj, dot, rhobar, robar, cbar);
     viscosity_laminar_sps_2d(msph_common_state(), &q, termi, termj);
 }
 
