@@ -24,6 +24,12 @@ c     variant) -- refused for both boundary treatments
       if (iRiemannSolver .ne. 0) call error_2D('INDAT', 41,
      &     'iRiemannSolver', 'Riemann solvers with floating bodies'//
      &     ' are not supported')
+c     KGC with bodies: no reference exercises it and the gradient of a
+c     body particle's reactions is not specified
+c     (riemann-and-corrections.md 3.3, 12) -- refused
+      if (i_kernelcorrection .eq. 2) call error_2D('INDAT', 40,
+     &     'i_kernelcorrection', 'the kernel-gradient correction with'//
+     &     ' floating bodies is not supported')
       restart = itime .gt. 0
       if (restart) then
          fname = 'Floating_Bodies.RESTART'

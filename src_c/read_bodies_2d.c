@@ -144,6 +144,14 @@ int read_bodies_2d(struct sph_state *s)
                               "iRiemannSolver",
                               "Riemann solvers with floating bodies are not "
                               "supported");
+    /* KGC with bodies: no reference exercises it and the gradient of a
+     * body particle's reactions is not specified
+     * (riemann-and-corrections.md 3.3, 12), refused */
+    if (s->ii->i_kernelcorrection == 2)
+        return msph_error_set(&s->err, MSPH_ESCOPE, "INDAT", 40,
+                              "i_kernelcorrection",
+                              "the kernel-gradient correction with floating "
+                              "bodies is not supported");
     struct sph_bodies_i *fi = s->fi;
     struct sph_bodies_r *fr = s->fr;
     struct sph_indat_i *ii = s->ii;

@@ -76,6 +76,7 @@ declare -A MAP=(
   [celij_bc_dalrymple_floatingbodies_2d]="s12 W5" [self_bc_dalrymple_floatingbodies_2d]="s12 W5"
   [celij_bc_monaghan_floatingbodies_2d]="s13 W6" [self_bc_monaghan_floatingbodies_2d]="s13 W6"
   [monaghanbc_floatingbodies_2d]="s13 W6" [rigid_body_motion_2d]="s12 s13 W5 W6"
+  [ac_kc_2d]="W10" [ac_kgc_2d]="W11" [pre_celij_kgc_2d]="W11" [pre_self_kgc_2d]="W11"
 )
 
 # check_hybrid NAME "MODULES" "DECKS": build, run each deck, compare
