@@ -95,11 +95,7 @@ c --- Q5 kernel correction
       call deck_read('I', trim(it))
       i_kernelcorrection = dk_vi(1)
       write(6,*) i_kernelcorrection
-      if (i_kernelcorrection .eq. 1 .or. i_kernelcorrection .eq. 2)
-     &     call gen_fail(dk_ln(1), trim(it), 'answer '//
-     &     trim(fmt_int(i_kernelcorrection))//' is not supported '//
-     &     'by legacy_f (only 0 = no correction)')
-      if (i_kernelcorrection .ne. 0)
+      if (i_kernelcorrection .lt. 0 .or. i_kernelcorrection .gt. 2)
      &     call gen_fail(dk_ln(1), trim(it), 'answer '//
      &     trim(fmt_int(i_kernelcorrection))//
      &     ' is not one of 0, 1, 2')

@@ -107,12 +107,7 @@ int getdata_gen(struct gen_state *g)
     GEN_TRY(ld_read(rd, "I", it, e));
     g->i_kernelcorrection = rd->vi[0];
     gen_log_list(g, "i", g->i_kernelcorrection);
-    if (g->i_kernelcorrection == 1 || g->i_kernelcorrection == 2)
-        return gen_fail(g, MSPH_ESCOPE, rd->ln[0], it,
-                        "answer %s is not supported by legacy_f (only 0 = "
-                        "no correction)",
-                        fmt_int(g->i_kernelcorrection).s);
-    if (g->i_kernelcorrection != 0)
+    if (g->i_kernelcorrection < 0 || g->i_kernelcorrection > 2)
         return gen_fail(g, MSPH_EINPUT, rd->ln[0], it,
                         "answer %s is not one of 0, 1, 2",
                         fmt_int(g->i_kernelcorrection).s);
