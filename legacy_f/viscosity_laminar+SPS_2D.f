@@ -27,8 +27,12 @@ c     frzj) = j's gradient (riemann-and-corrections.md 3.2).
       az(j) = az(j) - pm(i)*spsj_z
 
       temp_i = 2.*visc_pair*robar*((drx*frx + drz*frz)/(rr2 + eta2))
-      temp_j = 2.*visc_pair*robar*((drx*frxj + drz*frzj)
-     &     /(rr2 + eta2))
+      if (frxj .eq. frx .and. frzj .eq. frz) then
+         temp_j = temp_i
+      else
+         temp_j = 2.*visc_pair*robar*((drx*frxj + drz*frzj)
+     &        /(rr2 + eta2))
+      endif
       ax(i) = ax(i) + pm(j)*temp_i*dux
       az(i) = az(i) + pm(j)*temp_i*dwz
       ax(j) = ax(j) - pm(i)*temp_j*dux

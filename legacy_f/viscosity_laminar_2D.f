@@ -14,8 +14,12 @@ c     the factor K is formed in the XZ kind and stored once in single.
       real temp_i, temp_j
 
       temp_i = 2.*visc_pair*robar*((drx*frx + drz*frz)/(rr2 + eta2))
-      temp_j = 2.*visc_pair*robar*((drx*frxj + drz*frzj)
-     &     /(rr2 + eta2))
+      if (frxj .eq. frx .and. frzj .eq. frz) then
+         temp_j = temp_i
+      else
+         temp_j = 2.*visc_pair*robar*((drx*frxj + drz*frzj)
+     &        /(rr2 + eta2))
+      endif
       ax(i) = ax(i) + pm(j)*temp_i*dux
       az(i) = az(i) + pm(j)*temp_i*dwz
       ax(j) = ax(j) - pm(i)*temp_j*dux

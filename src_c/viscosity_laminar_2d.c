@@ -6,7 +6,7 @@ void viscosity_laminar_2d(struct sph_state *s, const struct sph_pair *q,
                           float *termi, float *termj)
 {
     float ki = viscosity_laminar_factor(s, q, q->frx, q->frz);
-    float kj = viscosity_laminar_factor(s, q, q->frxj, q->frzj);
+    float kj = viscosity_laminar_factor_j(s, q, ki);
     viscosity_laminar_apply(s, q, ki, kj);
     *termi = viscosity_laminar_term(q, ki);
     *termj = viscosity_laminar_term(q, kj);

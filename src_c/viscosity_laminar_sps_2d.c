@@ -23,7 +23,7 @@ void viscosity_laminar_sps_2d(struct sph_state *s, const struct sph_pair *q,
     s->az[j] = s->az[j] - s->pm[i] * spsj_z;
 
     float ki = viscosity_laminar_factor(s, q, q->frx, q->frz);
-    float kj = viscosity_laminar_factor(s, q, q->frxj, q->frzj);
+    float kj = viscosity_laminar_factor_j(s, q, ki);
     viscosity_laminar_apply(s, q, ki, kj);
     *termi = viscosity_laminar_term(q, ki) -
              0.5f * (q->dux * sps_x + q->dwz * sps_z);
