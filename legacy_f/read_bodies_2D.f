@@ -25,6 +25,12 @@ c     refused (no reference run exercises it)
       if (iRiemannSolver .eq. 2) call error_2D('INDAT', 41,
      &     'iRiemannSolver', 'the non-conservative Riemann solver'//
      &     ' with floating bodies is not supported')
+c     KGC with bodies: no reference exercises it and the gradient of a
+c     body particle's reactions is not specified
+c     (riemann-and-corrections.md 3.3, 12) -- refused
+      if (i_kernelcorrection .eq. 2) call error_2D('INDAT', 40,
+     &     'i_kernelcorrection', 'the kernel-gradient correction with'//
+     &     ' floating bodies is not supported')
       restart = itime .gt. 0
       if (restart) then
          fname = 'Floating_Bodies.RESTART'

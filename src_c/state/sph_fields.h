@@ -147,7 +147,8 @@ enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
     S(bodies_r,  fr, SPH_BODIES_R)           \
     A(bodies_xz,   SPH_BODIES_XZ)            \
     A(bodies_nb,   SPH_BODIES_NB)            \
-    A(riemann_r,   SPH_RIEMANN_R)
+    A(riemann_r,   SPH_RIEMANN_R)            \
+    A(kercor_r,    SPH_KERCOR_R)
 
 /* ---- run parameters read from INDAT (spec deck-format.md 6) ---- */
 #define SPH_INDAT_I(X) \
@@ -550,6 +551,17 @@ enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
     X(float, EtotVolo, PAR, "Riemann conservative: V E at the start of the step", "J/m") \
     X(float, aVol,    PAR, "Riemann conservative: pair-loop sum of the volume rate (7.3 step 9)", "1/s") \
     X(float, Voldot,  PAR, "Riemann conservative: volume rate V aVol after the body force (7.5)", "m^2/s")
+/* ---- kernel corrections (spec riemann-and-corrections.md 2, 3) ---- */
+#define SPH_KERCOR_R(X) \
+    X(float, kc_sum,  PAR, "KC: sum of W V over the fluid partners (2)", "-") \
+    X(float, kgc_M11, PAR, "KGC matrix M11 (3.1 step 2)", "-") \
+    X(float, kgc_M12, PAR, "KGC matrix M12", "-") \
+    X(float, kgc_M21, PAR, "KGC matrix M21", "-") \
+    X(float, kgc_M22, PAR, "KGC matrix M22", "-") \
+    X(float, kgc_L11, PAR, "KGC inverse L11 (3.1 step 3)", "-") \
+    X(float, kgc_L12, PAR, "KGC inverse L12", "-") \
+    X(float, kgc_L21, PAR, "KGC inverse L21", "-") \
+    X(float, kgc_L22, PAR, "KGC inverse L22", "-")
 /* clang-format on */
 
 /* The declarations the lists make (used by the headers named above):
