@@ -36,6 +36,11 @@ c     combinations), 11 #1, #2, #4, #15.
      &     i_algorithm, 'the conservative Riemann solver needs the '//
      &     'predictor-corrector (1) or symplectic (3) scheme '//
      &     '(riemann-and-corrections.md 1, 11 #4)')
+      if (i_kernelcorrection .ne. 0) call indat_bad_2D(40,
+     &     'i_kernelcorrection', i_kernelcorrection, 'a kernel '//
+     &     'correction with a Riemann solver is not supported (no '//
+     &     'reference exercises it; the Riemann pair routines use '//
+     &     'the uncorrected gradient)')
       if (iRiemannSolver .eq. 1) write(6, '(a)') 'note: conservative'//
      &     ' Riemann solver: as the legacy, the laminar viscous term'//
      &     ' is scaled by the volume instead of the mass, there is no'//

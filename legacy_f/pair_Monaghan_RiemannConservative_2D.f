@@ -101,7 +101,7 @@ c        ---- flux tensor and momentum (7.3 steps 3-5) ----
      &        drw, dEt)
 
          call viscosity_2D(i, j, drx, drz, rr2, dux, dwz, frx, frz,
-     &        dot, rhobar, robar, cbar, termi, termj)
+     &        frx, frz, dot, rhobar, robar, cbar, termi, termj)
 
 c        ---- mass, volume, energy (7.3 steps 8-10) ----
          di = (ua - u0)*vki + (wa - w0)*vli

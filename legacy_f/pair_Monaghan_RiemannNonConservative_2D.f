@@ -110,7 +110,7 @@ c     ---- gradient sums u, w, rho, e (algorithm.md 17.6) ----
 
 c     ---- viscosity (its energy terms are discarded) ----
       call viscosity_2D(i, j, drx, drz, rr2, dux, dwz, frx, frz,
-     &     dot, rhobar, robar, cbar, termi, termj)
+     &     frx, frz, dot, rhobar, robar, cbar, termi, termj)
 
 c     ---- continuity and energy (6.1 steps 6-7) ----
       di = (ua - up(j))*vki + (wa - wp(j))*vli
