@@ -94,9 +94,20 @@ int check_indat_2d(struct sph_state *s)
     if (ii->i_kernelcorrection != 0)
         return bad_int(s, S, 40, "i_kernelcorrection", ii->i_kernelcorrection,
                        "kernel corrections are not supported");
-    if (ii->iRiemannSolver != 0 && !(ii->iRiemannSolver == 2 && ii->IBC == 2))
+    /* riemann-and-corrections.md 1 (allowed rows), 11 items 1, 2; the
+     * Tait EoS, item 15, is checked at line 10 above) */
+    if (ii->iRiemannSolver != 0 && ii->iRiemannSolver != 1 &&
+        ii->iRiemannSolver != 2)
+        return bad_int(s, E, 41, "iRiemannSolver", ii->iRiemannSolver,
+                       "Riemann solver must be 0, 1 or 2");
+    if (ii->iRiemannSolver != 0 && ii->IBC != 1)
         return bad_int(s, S, 41, "iRiemannSolver", ii->iRiemannSolver,
-                       "Riemann solvers are not supported");
+                       "the legacy never calls the Riemann solver with "
+                       "Dalrymple boundaries (INDAT 5: IBC = 2)");
+    if (ii->iRiemannSolver == 1)
+        return bad_int(s, S, 41, "iRiemannSolver", ii->iRiemannSolver,
+                       "the conservative Riemann formulation is not "
+                       "supported yet");
     if (ii->i_algorithm == 2 && ii->ndt_VerletPerform < 1)
         return bad_int(s, E, 45, "ndt_VerletPerform", ii->ndt_VerletPerform,
                        "must be at least 1 with Verlet");
