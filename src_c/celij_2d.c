@@ -6,6 +6,7 @@
 
 #include "celij_bc_dalrymple_2d.h"
 #include "celij_bc_monaghan_2d.h"
+#include "celij_bc_monaghan_riemannconservative_2d.h"
 #include "celij_bc_monaghan_riemannnonconservative_2d.h"
 #include "celij_bc_dalrymple_floatingbodies_2d.h"
 #include "celij_bc_monaghan_floatingbodies_2d.h"
@@ -26,6 +27,8 @@ void celij_2d(struct sph_state *s, int iwhat, int j1, int j2, int kind_p1,
         else if (s->fi->num_FB > 0)
             celij_bc_dalrymple_floatingbodies_2d(s, j1, j2, kind_p1,
                                                  ini_kind_p2, lx2);
+        else if (s->ii->IBC == 1 && s->ii->iRiemannSolver == 1)
+            celij_bc_monaghan_riemannconservative_2d(s, j1, j2, kind_p1, ini_kind_p2, lx2);
         else if (s->ii->IBC == 1 && s->ii->iRiemannSolver == 2)
             celij_bc_monaghan_riemannnonconservative_2d(s, j1, j2, kind_p1, ini_kind_p2, lx2);
         else if (s->ii->IBC == 1)

@@ -104,10 +104,19 @@ int check_indat_2d(struct sph_state *s)
         return bad_int(s, S, 41, "iRiemannSolver", ii->iRiemannSolver,
                        "the legacy never calls the Riemann solver with "
                        "Dalrymple boundaries (INDAT 5: IBC = 2)");
-    if (ii->iRiemannSolver == 1)
+    if (ii->iRiemannSolver == 1 && ii->i_algorithm != 1 &&
+        ii->i_algorithm != 3)
         return bad_int(s, S, 41, "iRiemannSolver", ii->iRiemannSolver,
-                       "the conservative Riemann formulation is not "
-                       "supported yet");
+                       "the conservative Riemann formulation needs the "
+                       "predictor-corrector or symplectic scheme (INDAT 2)");
+    if (ii->iRiemannSolver == 1 && ii->i_viscos != 2)
+        return bad_int(s, S, 41, "iRiemannSolver", ii->iRiemannSolver,
+                       "the conservative Riemann formulation needs laminar "
+                       "viscosity (INDAT 4)");
+    if (ii->iRiemannSolver == 2 && ii->i_viscos == 1)
+        return bad_int(s, S, 41, "iRiemannSolver", ii->iRiemannSolver,
+                       "the Riemann solver needs laminar viscosity, with or "
+                       "without SPS (INDAT 4)");
     if (ii->i_algorithm == 2 && ii->ndt_VerletPerform < 1)
         return bad_int(s, E, 45, "ndt_VerletPerform", ii->ndt_VerletPerform,
                        "must be at least 1 with Verlet");

@@ -5,10 +5,12 @@
 #include "forces_2d.h"
 
 #include "ac_2d.h"
+#include "ac_conservative_2d.h"
 #include "check_limits_2d.h"
 #include "cohesion_function.h"
 #include "color_function.h"
 #include "correct_2d.h"
+#include "correct_conservative_2d.h"
 #include "div_function.h"
 #include "fcurv_function.h"
 #include "norm_function.h"
@@ -27,11 +29,18 @@ int forces_2d(struct sph_state *s)
         norm_function(s);
         div_function(s);
     }
-    ac_2d(s);
+    int cons = s->ii->iRiemannSolver == 1;
+    if (cons)
+        ac_conservative_2d(s);
+    else
+        ac_2d(s);
     if (msph) {
         fcurv_function(s);
         cohesion_function(s);
     }
-    correct_2d(s);
+    if (cons)
+        correct_conservative_2d(s);
+    else
+        correct_2d(s);
     return MSPH_OK;
 }

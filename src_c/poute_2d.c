@@ -36,9 +36,13 @@ static int write_particles(struct sph_state *s, const char *name)
         return s->err.status;
     FILE *fp = f.fp;
     char line[7 * 16 + 2];
+    /* the 7th column: the integrated mass M of the conservative Riemann
+     * formulation (riemann-and-corrections.md 7.9; the legacy's
+     * poute_Conservative_2D), else the mass */
+    const float *mass = s->ii->iRiemannSolver == 1 ? s->rhoVol : s->pm;
     for (int i = 1; i <= s->ii->np; i++) {
         double v[7] = {s->xp[i],   s->zp[i], s->up[i], s->wp[i],
-                       s->rhop[i], s->p[i],  s->pm[i]};
+                       s->rhop[i], s->p[i],  mass[i]};
         for (int k = 0; k < 7; k++)
             fort_e16_8(v[k], line + 16 * k);
         line[7 * 16] = '\n';

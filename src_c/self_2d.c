@@ -11,6 +11,7 @@
 #include "pre_self_shepard_2d.h"
 #include "self_bc_dalrymple_2d.h"
 #include "self_bc_monaghan_2d.h"
+#include "self_bc_monaghan_riemannconservative_2d.h"
 #include "self_bc_monaghan_riemannnonconservative_2d.h"
 #include "self_bc_dalrymple_floatingbodies_2d.h"
 #include "self_bc_monaghan_floatingbodies_2d.h"
@@ -23,6 +24,8 @@ void self_2d(struct sph_state *s, int iwhat, int j1, int kind_p1,
             self_bc_monaghan_floatingbodies_2d(s, j1, kind_p1, ini_kind_p2);
         else if (s->fi->num_FB > 0)
             self_bc_dalrymple_floatingbodies_2d(s, j1, kind_p1, ini_kind_p2);
+        else if (s->ii->IBC == 1 && s->ii->iRiemannSolver == 1)
+            self_bc_monaghan_riemannconservative_2d(s, j1, kind_p1, ini_kind_p2);
         else if (s->ii->IBC == 1 && s->ii->iRiemannSolver == 2)
             self_bc_monaghan_riemannnonconservative_2d(s, j1, kind_p1, ini_kind_p2);
         else if (s->ii->IBC == 1)

@@ -19,6 +19,8 @@
 #include "keep_list_2d.h"
 #include "poute_2d.h"
 #include "step_predictor_corrector_2d.h"
+#include "step_predictor_corrector_conservative_2d.h"
+#include "step_symplectic_conservative_2d.h"
 #include "step_symplectic_2d.h"
 #include "step_verlet_2d.h"
 
@@ -57,6 +59,9 @@ static int write_restart(struct sph_state *s)
 
 static int step(struct sph_state *s)
 {
+    if (s->ii->iRiemannSolver == 1) /* riemann-and-corrections.md 7.7, 7.8 */
+        return s->ii->i_algorithm == 1 ? step_predictor_corrector_conservative_2d(s)
+                                       : step_symplectic_conservative_2d(s);
     switch (s->ii->i_algorithm) {
     case 1:
         return step_predictor_corrector_2d(s);

@@ -1,0 +1,15 @@
+/* celij_bc_monaghan_riemannconservative_2d.h -- neighbour-cell visit
+ * (j1, j2) of the force evaluation of the conservative Riemann
+ * formulation with Monaghan boundaries (twin of
+ * legacy_f/celij_BC_Monaghan_RiemannConservative_2D.f; spec
+ * riemann-and-corrections.md 7.3, 7.4). */
+#ifndef MSPH_CELIJ_BC_MONAGHAN_RIEMANNCONSERVATIVE_2D_H
+#define MSPH_CELIJ_BC_MONAGHAN_RIEMANNCONSERVATIVE_2D_H
+
+#include "sph_state.h"
+
+void celij_bc_monaghan_riemannconservative_2d(struct sph_state *s, int j1,
+                                                 int j2, int kind_p1,
+                                                 int ini_kind_p2, int lx2);
+
+#endif
