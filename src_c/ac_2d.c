@@ -5,26 +5,8 @@
 
 #include "ac_prepare_2d.h"
 #include "cell_pairs_2d.h"
+#include "riemann_keep_sums_2d.h"
 #include "sph_pass.h"
-
-/* the previous evaluation's gradient sums of the non-conservative Riemann
- * formulation kept for the MUSCL slopes, and the sums zeroed (spec
- * riemann-and-corrections.md 5.1, 7.2; algorithm.md 17.4) */
-static void ac_prepare_riemann_nc_2d(struct sph_state *s, int i)
-{
-    s->dudx_o[i] = s->dudx[i];
-    s->dudz_o[i] = s->dudz[i];
-    s->dwdx_o[i] = s->dwdx[i];
-    s->dwdz_o[i] = s->dwdz[i];
-    s->drhodx_o[i] = s->drhodx[i];
-    s->drhodz_o[i] = s->drhodz[i];
-    s->dTEdx_o[i] = s->dTEdx[i];
-    s->dTEdz_o[i] = s->dTEdz[i];
-    s->drhodx[i] = 0.0f;
-    s->drhodz[i] = 0.0f;
-    s->dTEdx[i] = 0.0f;
-    s->dTEdz[i] = 0.0f;
-}
 
 void ac_2d(struct sph_state *s)
 {
@@ -43,7 +25,7 @@ void ac_2d(struct sph_state *s)
     for (int i = nstart; i <= np; i++) {
         ac_prepare_2d(s, i);
         if (ii->iRiemannSolver == 2)
-            ac_prepare_riemann_nc_2d(s, i);
+            riemann_keep_sums_2d(s, i);
         s->dudx[i] = 0.0f;
         s->dudz[i] = 0.0f;
         s->dwdx[i] = 0.0f;

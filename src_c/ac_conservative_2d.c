@@ -5,37 +5,10 @@
  * riemann-and-corrections.md 7.2; twin of legacy_f/ac_Conservative_2D.f). */
 #include "ac_conservative_2d.h"
 
+#include "ac_prepare_conservative_2d.h"
 #include "cell_pairs_2d.h"
+#include "riemann_keep_sums_2d.h"
 #include "sph_pass.h"
-
-static void zero_rates(struct sph_state *s, int i)
-{
-    s->ax[i] = 0.0f;
-    s->az[i] = 0.0f;
-    s->ar[i] = 0.0f;
-    s->aVol[i] = 0.0f;
-    s->aTE[i] = 0.0f;
-}
-
-static void keep_gradients(struct sph_state *s, int i)
-{
-    s->drhodx_o[i] = s->drhodx[i];
-    s->drhodz_o[i] = s->drhodz[i];
-    s->drudx_o[i] = s->drudx[i];
-    s->drudz_o[i] = s->drudz[i];
-    s->drwdx_o[i] = s->drwdx[i];
-    s->drwdz_o[i] = s->drwdz[i];
-    s->dEdx_o[i] = s->dEdx[i];
-    s->dEdz_o[i] = s->dEdz[i];
-    s->drhodx[i] = 0.0f;
-    s->drhodz[i] = 0.0f;
-    s->drudx[i] = 0.0f;
-    s->drudz[i] = 0.0f;
-    s->drwdx[i] = 0.0f;
-    s->drwdz[i] = 0.0f;
-    s->dEdx[i] = 0.0f;
-    s->dEdz[i] = 0.0f;
-}
 
 void ac_conservative_2d(struct sph_state *s)
 {
@@ -49,12 +22,12 @@ void ac_conservative_2d(struct sph_state *s)
         s->fi->n_fric[k] = 0;
     }
     for (int i = ii->nbfm + 1; i <= ii->nb; i++)
-        zero_rates(s, i);
+        ac_prepare_conservative_2d(s, i);
     for (int i = nstart; i <= np; i++) {
-        zero_rates(s, i);
+        ac_prepare_conservative_2d(s, i);
         s->xcor[i] = 0.0f;
         s->zcor[i] = 0.0f;
-        keep_gradients(s, i);
+        riemann_keep_sums_2d(s, i);
         if (s->si->iSnapshot == 1 && ii->i_vort == 1) {
             s->vort_a[i] = 0.0f;
             s->vort_b[i] = 0.0f;

@@ -3,7 +3,7 @@
  * particles i and j, first order (u, w, rho, the stored E) or
  * MUSCL-reconstructed from the previous rho u, rho w, E, rho gradient sums
  * (spec riemann-and-corrections.md 5, 7.3 step 2), then the shared solver
- * (4, riemann_hllc_2d.h).  Twin of
+ * (4, riemann_star_2d.h).  Twin of
  * legacy_f/approx_RiemannSolver_Conservative_2D.f. */
 #ifndef MSPH_APPROX_RIEMANNSOLVER_CONSERVATIVE_2D_H
 #define MSPH_APPROX_RIEMANNSOLVER_CONSERVATIVE_2D_H
@@ -33,9 +33,8 @@ static inline void muscl_limit_d(const struct sph_state *s, const float *gx,
                                  xz_t dix, xz_t diz, xz_t djx, xz_t djz,
                                  float *li, float *lj)
 {
-    float di = muscl_slope(gx[i], gz[i], dix, diz);
-    float dj = muscl_slope(gx[j], gz[j], djx, djz);
-    limiter_betaminmod_2d(s->ir->beta_lim, di, dj, dd, li, lj);
+    muscl_2d(s->ir->beta_lim, dd, gx[i], gz[i], gx[j], gz[j], dix, diz, djx,
+             djz, li, lj);
 }
 
 static inline int approx_riemannsolver_conservative_2d(
@@ -69,7 +68,7 @@ static inline int approx_riemannsolver_conservative_2d(
     float cth, sth;
     riemann_frame(drx, drz, rr2, &cth, &sth);
     struct riemann_eos k = riemann_eos_of(s);
-    return riemann_hllc_2d(&k, cth, sth, l, r, El, Er, 0, o);
+    return riemann_star_2d(&k, cth, sth, l, r, El, Er, 0, o);
 }
 
 #endif /* MSPH_APPROX_RIEMANNSOLVER_CONSERVATIVE_2D_H */

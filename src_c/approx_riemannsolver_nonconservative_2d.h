@@ -3,13 +3,13 @@
  * left/right states u, w, rho, e of particles i and j, first order or
  * MUSCL-reconstructed at the mid-point with the previous evaluation's
  * gradient sums (spec riemann-and-corrections.md 5.1, 6.2), then the
- * shared solver (4, riemann_hllc_2d.h).  Twin of
+ * shared solver (4, riemann_star_2d.h).  Twin of
  * legacy_f/approx_RiemannSolver_NonConservative_2D.f. */
 #ifndef MSPH_APPROX_RIEMANNSOLVER_NONCONSERVATIVE_2D_H
 #define MSPH_APPROX_RIEMANNSOLVER_NONCONSERVATIVE_2D_H
 
-#include "limiter_betaminmod_2d.h"
-#include "riemann_hllc_2d.h"
+#include "muscl_2d.h"
+#include "riemann_star_2d.h"
 #include "sph_state.h"
 
 static inline struct riemann_eos riemann_eos_of(const struct sph_state *s)
@@ -19,31 +19,7 @@ static inline struct riemann_eos riemann_eos_of(const struct sph_state *s)
     return k;
 }
 
-/* the limited increments of one variable phi with old gradient sums
- * (gx, gz) towards the mid-point offsets d_i, d_j (5.1, 5.2) */
-static inline void muscl_limit(const struct sph_state *s, const float *gx,
-                               const float *gz, const float *phi, int i, int j,
-                               xz_t dix, xz_t diz, xz_t djx, xz_t djz,
-                               float *li, float *lj)
-{
-    float di = muscl_slope(gx[i], gz[i], dix, diz);
-    float dj = muscl_slope(gx[j], gz[j], djx, djz);
-    limiter_betaminmod_2d(s->ir->beta_lim, di, dj, phi[j] - phi[i], li, lj);
-}
-
-/* the mid-point offsets of i and j (5.1) */
-static inline void muscl_offsets(const struct sph_state *s, int i, int j,
-                                 xz_t *dix, xz_t *diz, xz_t *djx, xz_t *djz)
-{
-    xz_t xm = 0.5 * (s->xp[i] + s->xp[j]);
-    xz_t zm = 0.5 * (s->zp[i] + s->zp[j]);
-    *dix = xm - s->xp[i];
-    *diz = zm - s->zp[i];
-    *djx = -(xm - s->xp[j]);
-    *djz = -(zm - s->zp[j]);
-}
-
-/* returns the riemann_hllc_2d status (1: no HLLC branch applies) */
+/* returns the riemann_star_2d status (1: no HLLC branch applies) */
 static inline int
 approx_riemannsolver_nonconservative_2d(const struct sph_state *s, int i,
                                         int j, xz_t drx, xz_t drz, float rr2,
@@ -76,7 +52,7 @@ approx_riemannsolver_nonconservative_2d(const struct sph_state *s, int i,
     float cth, sth;
     riemann_frame(drx, drz, rr2, &cth, &sth);
     struct riemann_eos k = riemann_eos_of(s);
-    return riemann_hllc_2d(&k, cth, sth, l, r, el, er, 1, o);
+    return riemann_star_2d(&k, cth, sth, l, r, el, er, 1, o);
 }
 
 #endif /* MSPH_APPROX_RIEMANNSOLVER_NONCONSERVATIVE_2D_H */

@@ -1,12 +1,12 @@
 /* celij_bc_monaghan_riemannnonconservative_2d.c -- neighbour-cell visit of
  * the non-conservative Riemann force evaluation with Monaghan boundaries:
- * pair_monaghan_riemann_nc_2d over the pairs of the two cells (spec
+ * pair_monaghan_riemannnonconservative_2d over the pairs of the two cells (spec
  * riemann-and-corrections.md 6.1, algorithm.md 5.2; twin of
  * legacy_f/celij_BC_Monaghan_RiemannNonConservative_2D.f). */
 #include "celij_bc_monaghan_riemannnonconservative_2d.h"
 
 #include "cell_visit.h"
-#include "pair_monaghan_riemann_nc_2d.h"
+#include "pair_monaghan_riemannnonconservative_2d.h"
 
 void celij_bc_monaghan_riemannnonconservative_2d(struct sph_state *s, int j1,
                                                  int j2, int kind_p1,
@@ -14,6 +14,6 @@ void celij_bc_monaghan_riemannnonconservative_2d(struct sph_state *s, int j1,
 {
     struct sph_visit_acc acc = pair_visit_start();
     visit_neighbour_cells(s, &acc, j1, j2, kind_p1, ini_kind_p2, lx2,
-                          pair_monaghan_riemann_nc_2d);
+                          pair_monaghan_riemannnonconservative_2d);
     pair_visit_end(s, &acc);
 }

@@ -4,6 +4,8 @@
  * deck-format.md 6). */
 #include "check_indat_2d.h"
 
+#include "check_riemann_2d.h"
+
 /* the C twins of legacy_f/indat_bad_2D.f and indat_bad_real_2D.f: the
  * record of an unusable INDAT value (the legacy stops; C returns) */
 static int bad_int(struct sph_state *s, int status, int line, const char *item,
@@ -94,29 +96,9 @@ int check_indat_2d(struct sph_state *s)
     if (ii->i_kernelcorrection != 0)
         return bad_int(s, S, 40, "i_kernelcorrection", ii->i_kernelcorrection,
                        "kernel corrections are not supported");
-    /* riemann-and-corrections.md 1 (allowed rows), 11 items 1, 2; the
-     * Tait EoS, item 15, is checked at line 10 above) */
-    if (ii->iRiemannSolver != 0 && ii->iRiemannSolver != 1 &&
-        ii->iRiemannSolver != 2)
-        return bad_int(s, E, 41, "iRiemannSolver", ii->iRiemannSolver,
-                       "Riemann solver must be 0, 1 or 2");
-    if (ii->iRiemannSolver != 0 && ii->IBC != 1)
-        return bad_int(s, S, 41, "iRiemannSolver", ii->iRiemannSolver,
-                       "the legacy never calls the Riemann solver with "
-                       "Dalrymple boundaries (INDAT 5: IBC = 2)");
-    if (ii->iRiemannSolver == 1 && ii->i_algorithm != 1 &&
-        ii->i_algorithm != 3)
-        return bad_int(s, S, 41, "iRiemannSolver", ii->iRiemannSolver,
-                       "the conservative Riemann formulation needs the "
-                       "predictor-corrector or symplectic scheme (INDAT 2)");
-    if (ii->iRiemannSolver == 1 && ii->i_viscos != 2)
-        return bad_int(s, S, 41, "iRiemannSolver", ii->iRiemannSolver,
-                       "the conservative Riemann formulation needs laminar "
-                       "viscosity (INDAT 4)");
-    if (ii->iRiemannSolver == 2 && ii->i_viscos == 1)
-        return bad_int(s, S, 41, "iRiemannSolver", ii->iRiemannSolver,
-                       "the Riemann solver needs laminar viscosity, with or "
-                       "without SPS (INDAT 4)");
+    int st = check_riemann_2d(s);
+    if (st != MSPH_OK)
+        return st;
     if (ii->i_algorithm == 2 && ii->ndt_VerletPerform < 1)
         return bad_int(s, E, 45, "ndt_VerletPerform", ii->ndt_VerletPerform,
                        "must be at least 1 with Verlet");

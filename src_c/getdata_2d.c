@@ -12,6 +12,7 @@
 #include "check_indat_2d.h"
 #include "color_index.h"
 #include "eos_update.h"
+#include "ini_conservative_2d.h"
 #include "getdata_dumps_2d.h"
 #include "list_directed.h"
 #include "read_microsph_2d.h"
@@ -285,18 +286,8 @@ int getdata_2d(struct sph_state *s)
         s->iflag[i] = 1;
         s->pVol[i] = s->pm[i] / s->rhop[i];
     }
-    if (ii->iRiemannSolver == 1) {
-        /* the conservative state (riemann-and-corrections.md 7.1) */
-        for (int i = 1; i <= ii->np; i++) {
-            float v = s->pVol[i];
-            s->rhoVol[i] = s->pm[i];
-            s->pMomx[i] = (v * s->rhop[i]) * s->up[i];
-            s->pMomz[i] = (v * s->rhop[i]) * s->wp[i];
-            s->Etot[i] = s->rhop[i] * (s->TEp[i] + 0.5f * ((s->up[i] * s->up[i]) +
-                                                          (s->wp[i] * s->wp[i])));
-            s->EtotVol[i] = v * s->Etot[i];
-        }
-    }
+    if (ii->iRiemannSolver == 1)
+        ini_conservative_2d(s);
     if (ii->i_algorithm == 2) {
         for (int i = 1; i <= ii->np; i++) {
             s->xo[i] = s->xp[i];

@@ -1,18 +1,18 @@
 /* self_bc_monaghan_riemannconservative_2d.c -- same-cell visit of the
  * conservative Riemann force evaluation with Monaghan boundaries:
- * pair_monaghan_riemann_c_2d over the pairs of one cell (spec
+ * pair_monaghan_riemannconservative_2d over the pairs of one cell (spec
  * riemann-and-corrections.md 7.3, 7.4, algorithm.md 5.2; twin of
  * legacy_f/self_BC_Monaghan_RiemannConservative_2D.f). */
 #include "self_bc_monaghan_riemannconservative_2d.h"
 
 #include "cell_visit.h"
-#include "pair_monaghan_riemann_c_2d.h"
+#include "pair_monaghan_riemannconservative_2d.h"
 
 void self_bc_monaghan_riemannconservative_2d(struct sph_state *s, int j1,
                                                 int kind_p1, int ini_kind_p2)
 {
     (void)ini_kind_p2; /* the partner of a same-cell visit is fluid */
     struct sph_visit_acc acc = pair_visit_start();
-    visit_same_cell(s, &acc, j1, kind_p1, pair_monaghan_riemann_c_2d);
+    visit_same_cell(s, &acc, j1, kind_p1, pair_monaghan_riemannconservative_2d);
     pair_visit_end(s, &acc);
 }

@@ -6,19 +6,11 @@
 #ifndef MSPH_STEP_CONSERVATIVE_COMMON_H
 #define MSPH_STEP_CONSERVATIVE_COMMON_H
 
-#include "eos_update.h"
 #include "forces_2d.h"
 #include "movingobjects_2d.h"
+#include "riemann_save_conservative_2d.h"
+#include "riemann_state_conservative_2d.h"
 #include "variable_time_step_conservative_2d.h"
-
-/* E := V E / V; e := E/rho - |v|^2/2; EoS (7.7 step 5) */
-static inline void conservative_energy_state(struct sph_state *s, int i)
-{
-    s->Etot[i] = s->EtotVol[i] / s->pVol[i];
-    s->TEp[i] = (s->Etot[i] / s->rhop[i]) -
-                0.5f * ((s->up[i] * s->up[i]) + (s->wp[i] * s->wp[i]));
-    eos_update(s, i);
-}
 
 static inline int step_conservative_first_half(struct sph_state *s,
                                                float dt_2, float *dt_p)
@@ -33,20 +25,8 @@ static inline int step_conservative_first_half(struct sph_state *s,
         variable_time_step_conservative_2d(s);
         *dt_p = s->sr->dtnew;
     }
-    for (int i = nstart; i <= np; i++) {
-        s->xo[i] = s->xp[i];
-        s->zo[i] = s->zp[i];
-        s->uo[i] = s->up[i];
-        s->wo[i] = s->wp[i];
-        s->po[i] = s->p[i];
-        s->rhoo[i] = s->rhop[i];
-        s->TEo[i] = s->TEp[i];
-        s->pVolo[i] = s->pVol[i];
-        s->rhoVolo[i] = s->rhoVol[i];
-        s->pMomxo[i] = s->pMomx[i];
-        s->pMomzo[i] = s->pMomz[i];
-        s->EtotVolo[i] = s->EtotVol[i];
-    }
+    for (int i = nstart; i <= np; i++)
+        riemann_save_conservative_2d(s, i);
     for (int i = nstart; i <= np; i++) {
         s->pVol[i] = s->pVolo[i] + dt_2 * s->Voldot[i];
         s->rhoVol[i] = s->rhoVolo[i] + dt_2 * s->rdot[i];
@@ -62,7 +42,7 @@ static inline int step_conservative_first_half(struct sph_state *s,
     }
     for (int i = nstart; i <= np; i++) {
         s->EtotVol[i] = s->EtotVolo[i] + dt_2 * s->TEdot[i];
-        conservative_energy_state(s, i);
+        riemann_state_conservative_2d(s, i);
     }
     movingobjects_2d(s, 1);
     return MSPH_OK;

@@ -51,7 +51,7 @@ int step_predictor_corrector_conservative_2d(struct sph_state *s)
     }
     for (int i = nstart; i <= np; i++) {
         s->EtotVol[i] = 2.0f * s->EtotVol[i] - s->EtotVolo[i];
-        conservative_energy_state(s, i);
+        riemann_state_conservative_2d(s, i);
     }
     movingobjects_2d(s, 2);
     return MSPH_OK;

@@ -38,7 +38,7 @@ int step_symplectic_conservative_2d(struct sph_state *s)
     }
     for (int i = nstart; i <= np; i++) {
         s->EtotVol[i] = s->EtotVol[i] + dt_2 * s->TEdot[i];
-        conservative_energy_state(s, i);
+        riemann_state_conservative_2d(s, i);
     }
     movingobjects_2d(s, 2); /* the gate with the old dt */
     if (ii->ivar_dt == 1) {

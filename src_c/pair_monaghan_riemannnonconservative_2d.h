@@ -1,12 +1,13 @@
-/* pair_monaghan_riemann_nc_2d.h -- the interaction of one visited pair of
+/* pair_monaghan_riemannnonconservative_2d.h -- the interaction of one visited pair of
  * the non-conservative Riemann formulation with repulsive (Monaghan)
  * boundaries (spec riemann-and-corrections.md 6.1): a fluid pair takes the
  * pressure, density and energy rates from the interface state of
  * approx_riemannsolver_nonconservative_2d, the u, w, rho, e gradient sums,
  * the viscous terms, XSPH and vorticity; fluid-boundary pairs are those of
- * pair_monaghan_2d.  Called by celij_/self_bc_monaghan_riemannnonconservative_2d. */
-#ifndef MSPH_PAIR_MONAGHAN_RIEMANN_NC_2D_H
-#define MSPH_PAIR_MONAGHAN_RIEMANN_NC_2D_H
+ * pair_monaghan_2d.  Called by celij_/self_bc_monaghan_riemannnonconservative_2d;
+ * twin of legacy_f/pair_Monaghan_RiemannNonConservative_2D.f. */
+#ifndef MSPH_PAIR_MONAGHAN_RIEMANNNONCONSERVATIVE_2D_H
+#define MSPH_PAIR_MONAGHAN_RIEMANNNONCONSERVATIVE_2D_H
 
 #include "approx_riemannsolver_nonconservative_2d.h"
 #include "pair_monaghan_2d.h"
@@ -73,7 +74,7 @@ static inline void riemann_nc_continuity_energy(
 }
 
 static inline __attribute__((always_inline)) void
-pair_monaghan_riemann_nc_2d(struct sph_state *s, struct sph_visit_acc *acc,
+pair_monaghan_riemannnonconservative_2d(struct sph_state *s, struct sph_visit_acc *acc,
                             int i, int j, xz_t drx, xz_t drz, float rr2)
 {
     int nb = s->ii->nb;
@@ -101,4 +102,4 @@ pair_monaghan_riemann_nc_2d(struct sph_state *s, struct sph_visit_acc *acc,
         pair_vorticity(s, &q);
 }
 
-#endif /* MSPH_PAIR_MONAGHAN_RIEMANN_NC_2D_H */
+#endif /* MSPH_PAIR_MONAGHAN_RIEMANNNONCONSERVATIVE_2D_H */

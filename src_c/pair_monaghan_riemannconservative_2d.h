@@ -1,44 +1,19 @@
-/* pair_monaghan_riemann_c_2d.h -- the interaction of one visited pair of
+/* pair_monaghan_riemannconservative_2d.h -- the interaction of one visited pair of
  * the conservative Riemann formulation with repulsive (Monaghan)
  * boundaries (spec riemann-and-corrections.md 7.3, 7.4): a fluid pair
  * takes the momentum-flux, mass, volume and energy rates from the
  * interface state of approx_riemannsolver_conservative_2d, the rho, rho u,
- * rho w, E gradient sums (the legacy's gradients_calc_Conservative_2D),
+ * rho w, E gradient sums (gradients_calc_conservative_2d),
  * the laminar terms, XSPH and vorticity; a fluid-boundary pair only gives
  * the fluid particle the wall force times its density (no friction).
- * Called by celij_/self_bc_monaghan_riemannconservative_2d. */
-#ifndef MSPH_PAIR_MONAGHAN_RIEMANN_C_2D_H
-#define MSPH_PAIR_MONAGHAN_RIEMANN_C_2D_H
+ * Called by celij_/self_bc_monaghan_riemannconservative_2d; twin of
+ * legacy_f/pair_Monaghan_RiemannConservative_2D.f. */
+#ifndef MSPH_PAIR_MONAGHAN_RIEMANNCONSERVATIVE_2D_H
+#define MSPH_PAIR_MONAGHAN_RIEMANNCONSERVATIVE_2D_H
 
 #include "approx_riemannsolver_conservative_2d.h"
-#include "pair_monaghan_riemann_nc_2d.h"
-
-/* the conservative gradient sums of a fluid pair (7.3 step 6; twin of
- * legacy_f/gradients_calc_Conservative_2D.f) */
-static inline void gradients_calc_conservative_2d(struct sph_state *s,
-                                                  const struct sph_pair *q,
-                                                  const struct riemann_c_diff *d)
-{
-    int i = q->i, j = q->j;
-    float gx = s->pVol[j] * q->frx, gz = s->pVol[j] * q->frz;
-    float hx = s->pVol[i] * q->frx, hz = s->pVol[i] * q->frz;
-    s->drhodx[i] = s->drhodx[i] - d->rho * gx;
-    s->drhodz[i] = s->drhodz[i] - d->rho * gz;
-    s->drhodx[j] = s->drhodx[j] - d->rho * hx;
-    s->drhodz[j] = s->drhodz[j] - d->rho * hz;
-    s->drudx[i] = s->drudx[i] - d->ru * gx;
-    s->drudz[i] = s->drudz[i] - d->ru * gz;
-    s->drudx[j] = s->drudx[j] - d->ru * hx;
-    s->drudz[j] = s->drudz[j] - d->ru * hz;
-    s->drwdx[i] = s->drwdx[i] - d->rw * gx;
-    s->drwdz[i] = s->drwdz[i] - d->rw * gz;
-    s->drwdx[j] = s->drwdx[j] - d->rw * hx;
-    s->drwdz[j] = s->drwdz[j] - d->rw * hz;
-    s->dEdx[i] = s->dEdx[i] - d->E * gx;
-    s->dEdz[i] = s->dEdz[i] - d->E * gz;
-    s->dEdx[j] = s->dEdx[j] - d->E * hx;
-    s->dEdz[j] = s->dEdz[j] - d->E * hz;
-}
+#include "gradients_calc_conservative_2d.h"
+#include "pair_monaghan_riemannnonconservative_2d.h"
 
 /* momentum flux (7.3 steps 3, 5) */
 static inline void riemann_c_flux(struct sph_state *s, int i, int j,
@@ -79,7 +54,7 @@ static inline void riemann_c_rates(struct sph_state *s,
 }
 
 static inline __attribute__((always_inline)) void
-pair_monaghan_riemann_c_2d(struct sph_state *s, struct sph_visit_acc *acc,
+pair_monaghan_riemannconservative_2d(struct sph_state *s, struct sph_visit_acc *acc,
                            int i, int j, xz_t drx, xz_t drz, float rr2)
 {
     int nb = s->ii->nb;
@@ -114,4 +89,4 @@ pair_monaghan_riemann_c_2d(struct sph_state *s, struct sph_visit_acc *acc,
     }
 }
 
-#endif /* MSPH_PAIR_MONAGHAN_RIEMANN_C_2D_H */
+#endif /* MSPH_PAIR_MONAGHAN_RIEMANNCONSERVATIVE_2D_H */

@@ -1,10 +1,12 @@
-/* riemann_hllc_2d.h -- the approximate Riemann solver shared by both
+/* riemann_star_2d.h -- the approximate Riemann solver shared by both
  * formulations: pair frame, rotation, Tait star state, wave speeds, HLLC
  * sampling at x/t = u_0R and the rotation back (spec
  * riemann-and-corrections.md 4.1-4.7).  Pure functions of the left/right
- * states; the callers (approx_riemannsolver_*_2d.h) build the states. */
-#ifndef MSPH_RIEMANN_HLLC_2D_H
-#define MSPH_RIEMANN_HLLC_2D_H
+ * states; the callers (approx_riemannsolver_*_2d.h) build the states.
+ * Twin of legacy_f/riemann_star_2D.f (which starts after the rotation:
+ * here riemann_star_2d rotates too). */
+#ifndef MSPH_RIEMANN_STAR_2D_H
+#define MSPH_RIEMANN_STAR_2D_H
 
 #include <math.h>
 
@@ -77,7 +79,7 @@ static inline void riemann_star_side(float S, float Sstar, float u, float w,
  * after the rotation, 6.2), else the total energy densities E_L, E_R
  * themselves (7.3).  Returns 0, or 1 when no branch of 4.6 applies (only
  * with NaN: the legacy stops, 4.6 item 5; the state is then NaN). */
-static inline int riemann_hllc_2d(const struct riemann_eos *k, float cth,
+static inline int riemann_star_2d(const struct riemann_eos *k, float cth,
                                   float sth, struct riemann_side l,
                                   struct riemann_side r, float en_l,
                                   float en_r, int internal,
@@ -137,4 +139,4 @@ static inline int riemann_hllc_2d(const struct riemann_eos *k, float cth,
     return status;
 }
 
-#endif /* MSPH_RIEMANN_HLLC_2D_H */
+#endif /* MSPH_RIEMANN_STAR_2D_H */
