@@ -10,6 +10,7 @@
 #include "celij_bc_monaghan_riemannnonconservative_2d.h"
 #include "celij_bc_dalrymple_floatingbodies_2d.h"
 #include "celij_bc_monaghan_floatingbodies_2d.h"
+#include "celij_bc_monaghan_floatingbodies_riemannconservative_2d.h"
 #include "coh_cal_celij.h"
 #include "color_cal_celij.h"
 #include "div_cal_celij.h"
@@ -21,7 +22,10 @@ void celij_2d(struct sph_state *s, int iwhat, int j1, int j2, int kind_p1,
               int ini_kind_p2, int lx2)
 {
     if (iwhat == SPH_PASS_FORCES) {
-        if (s->fi->num_FB > 0 && s->ii->IBC == 1)
+        if (s->fi->num_FB > 0 && s->ii->IBC == 1 && s->ii->iRiemannSolver == 1)
+            celij_bc_monaghan_floatingbodies_riemannconservative_2d(s, j1, j2, kind_p1,
+                                                ini_kind_p2, lx2);
+        else if (s->fi->num_FB > 0 && s->ii->IBC == 1)
             celij_bc_monaghan_floatingbodies_2d(s, j1, j2, kind_p1,
                                                 ini_kind_p2, lx2);
         else if (s->fi->num_FB > 0)

@@ -53,6 +53,28 @@ static inline void riemann_c_rates(struct sph_state *s,
         s->aTE[j] + ((a->E * Di) + (a->p * ((a->u * g->ki) + (a->w * g->li))));
 }
 
+/* a fluid pair (7.3), shared with the floating-body variant */
+static inline __attribute__((always_inline)) void
+riemann_c_fluid(struct sph_state *s, struct sph_pair *q)
+{
+    int i = q->i, j = q->j;
+    struct riemann_c_diff d = riemann_c_diff(s, i, j);
+    struct riemann_state a;
+    /* status 1 only with NaN states (11 item 3) */
+    (void)approx_riemannsolver_conservative_2d(s, i, j, q->drx, q->drz,
+                                               q->rr2, &d, &a);
+    struct riemann_nc_weights g = riemann_nc_weights(s, q);
+    riemann_c_flux(s, i, j, &g, &a);
+    gradients_calc_conservative_2d(s, q, &d);
+    float termi, termj;
+    q->visc = pair_visc(s, i, j);
+    viscosity_2d(s, q, &termi, &termj);
+    riemann_c_rates(s, q, &g, &a);
+    pair_xsph(s, q);
+    if (s->si->iSnapshot == 1 && s->ii->i_vort == 1)
+        pair_vorticity(s, q);
+}
+
 static inline __attribute__((always_inline)) void
 pair_monaghan_riemannconservative_2d(struct sph_state *s, struct sph_visit_acc *acc,
                            int i, int j, xz_t drx, xz_t drz, float rr2)
@@ -63,21 +85,7 @@ pair_monaghan_riemannconservative_2d(struct sph_state *s, struct sph_visit_acc *
     pair_monitor(acc, &q);
     float fx, fz;
     if (i > nb && j > nb) {
-        struct riemann_c_diff d = riemann_c_diff(s, i, j);
-        struct riemann_state a;
-        /* status 1 only with NaN states (11 item 3) */
-        (void)approx_riemannsolver_conservative_2d(s, i, j, drx, drz, rr2, &d,
-                                                   &a);
-        struct riemann_nc_weights g = riemann_nc_weights(s, &q);
-        riemann_c_flux(s, i, j, &g, &a);
-        gradients_calc_conservative_2d(s, &q, &d);
-        float termi, termj;
-        q.visc = pair_visc(s, i, j);
-        viscosity_2d(s, &q, &termi, &termj);
-        riemann_c_rates(s, &q, &g, &a);
-        pair_xsph(s, &q);
-        if (s->si->iSnapshot == 1 && s->ii->i_vort == 1)
-            pair_vorticity(s, &q);
+        riemann_c_fluid(s, &q);
     } else if (i > nb) {
         monaghanbc_2d(s, i, j, drx, drz, q.dux, q.dwz, &fx, &fz);
         s->ax[i] = s->ax[i] + fx * s->rhop[i];

@@ -137,13 +137,14 @@ static void body_notes(const struct sph_state *s, int restart)
 
 int read_bodies_2d(struct sph_state *s)
 {
-    /* Riemann solvers with bodies: issue 14 (the conservative body
-     * variant), refused for both boundary treatments */
-    if (s->ii->iRiemannSolver != 0)
+    /* the non-conservative Riemann formulation with bodies: no reference
+     * run exercises it (floating-bodies.md 3.4), refused; the conservative
+     * one runs (Dalrymple boundaries are refused by check_riemann_2d) */
+    if (s->ii->iRiemannSolver == 2)
         return msph_error_set(&s->err, MSPH_ESCOPE, "INDAT", 41,
                               "iRiemannSolver",
-                              "Riemann solvers with floating bodies are not "
-                              "supported");
+                              "the non-conservative Riemann solver with "
+                              "floating bodies is not supported");
     struct sph_bodies_i *fi = s->fi;
     struct sph_bodies_r *fr = s->fr;
     struct sph_indat_i *ii = s->ii;

@@ -15,12 +15,15 @@
 #include "self_bc_monaghan_riemannnonconservative_2d.h"
 #include "self_bc_dalrymple_floatingbodies_2d.h"
 #include "self_bc_monaghan_floatingbodies_2d.h"
+#include "self_bc_monaghan_floatingbodies_riemannconservative_2d.h"
 
 void self_2d(struct sph_state *s, int iwhat, int j1, int kind_p1,
              int ini_kind_p2)
 {
     if (iwhat == SPH_PASS_FORCES) {
-        if (s->fi->num_FB > 0 && s->ii->IBC == 1)
+        if (s->fi->num_FB > 0 && s->ii->IBC == 1 && s->ii->iRiemannSolver == 1)
+            self_bc_monaghan_floatingbodies_riemannconservative_2d(s, j1, kind_p1, ini_kind_p2);
+        else if (s->fi->num_FB > 0 && s->ii->IBC == 1)
             self_bc_monaghan_floatingbodies_2d(s, j1, kind_p1, ini_kind_p2);
         else if (s->fi->num_FB > 0)
             self_bc_dalrymple_floatingbodies_2d(s, j1, kind_p1, ini_kind_p2);

@@ -2,8 +2,7 @@
  * particle with the largest non-gravity force, gravity included and the
  * mass under a square root; dt2 from the largest sound speed and the
  * viscous monitor (spec riemann-and-corrections.md 7.6, 11 item 6; twin
- * of legacy_f/variable_time_step_Conservative_2D.f).  Floating bodies are
- * refused with a Riemann solver (read_bodies_2d). */
+ * of legacy_f/variable_time_step_Conservative_2D.f). */
 #include "variable_time_step_conservative_2d.h"
 
 #include <math.h>
@@ -25,10 +24,32 @@ void variable_time_step_conservative_2d(struct sph_state *s)
         if (s->cs[i] >= cs_max)
             cs_max = s->cs[i];
     }
+    if (s->fi->num_FB > 0) {
+        /* the body particles, as variable_time_step_2d but without the
+         * division by m (7.6) */
+        for (int i = s->ii->nbfm + 1; i <= s->ii->nb; i++) {
+            float f = sqrtf(s->ax[i] * s->ax[i] + s->az[i] * s->az[i]);
+            if (f >= f_max) {
+                i_max = i;
+                f_max = f;
+            }
+            if (s->cs[i] >= cs_max)
+                cs_max = s->cs[i];
+            float v = sqrtf(s->up[i] * s->up[i] + s->wp[i] * s->wp[i]);
+            if (v >= cs_max)
+                cs_max = v;
+        }
+        if (!(f_max > 0.0f))
+            i_max = 0;
+    }
     float h = s->ir->h;
     float sy;
     if (i_max > 0) {
-        float px = s->udot[i_max], pz = s->wdot[i_max];
+        /* the legacy's momentum rates overwrite the force sums in place,
+         * so a body particle's "rate" is its force sum a (7.1, 7.5) */
+        int body = i_max <= s->ii->nb;
+        float px = body ? s->ax[i_max] : s->udot[i_max];
+        float pz = body ? s->az[i_max] : s->wdot[i_max];
         sy = powf((px * px) + (pz * pz), 0.25f) / sqrtf(s->rhoVol[i_max]);
     } else {
         sy = powf((cr->grx * cr->grx) + (cr->grz * cr->grz), 0.25f);
