@@ -33,6 +33,11 @@ int check_limits_2d(struct sph_state *s)
                        i, (double)s->xp[i], (double)s->zp[i]);
                 printf(" Number %8d time %16.8E\n", s->si->nlost,
                        (double)s->sr->time);
+                if (s->ii->iRiemannSolver == 1 && s->si->nlost == 1)
+                    printf("note: conservative Riemann solver: as the legacy, "
+                           "a lost particle keeps its momentum and moves on "
+                           "with its last velocity "
+                           "(riemann-and-corrections.md 7.10, 11 #14)\n");
                 s->iflag[i] = 0;
                 s->xp[i] = gr0->xtrash;
                 s->zp[i] = gr0->ztrash;

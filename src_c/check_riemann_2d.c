@@ -3,10 +3,14 @@
  * dynamic (Dalrymple) boundaries, which the legacy never calls (11 items
  * 1, 2) or with another EoS than Tait (11 item 15); the conservative
  * formulation without laminar viscosity or with Verlet/Beeman, the
- * non-conservative one with artificial viscosity (1, 11 item 4).  Same
+ * non-conservative one with artificial viscosity (1, 11 item 4); the
+ * note: line of the conservative formulation's legacy behaviours (11
+ * item 6).  Same
  * wording as legacy_f/check_riemann_2D.f (spec riemann-and-corrections.md
  * 1, 11). */
 #include "check_riemann_2d.h"
+
+#include <stdio.h>
 
 static int bad(struct sph_state *s, int status, int line, const char *item,
                int v, const char *why)
@@ -50,5 +54,11 @@ int check_riemann_2d(struct sph_state *s)
                    "the conservative Riemann solver needs the "
                    "predictor-corrector (1) or symplectic (3) scheme "
                    "(riemann-and-corrections.md 1, 11 #4)");
+    if (r == 1)
+        printf("note: conservative Riemann solver: as the legacy, the laminar "
+               "viscous term is scaled by the volume instead of the mass, "
+               "there is no wall friction, and the time step takes the "
+               "momentum rate with gravity over sqrt(M) "
+               "(riemann-and-corrections.md 7.5, 7.6, 11 #6)\n");
     return MSPH_OK;
 }

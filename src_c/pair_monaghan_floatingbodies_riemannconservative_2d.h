@@ -6,7 +6,8 @@
  * (floating-bodies.md 4) times its density and a body particle the
  * reaction times the fluid particle's integrated mass M; boundary pairs
  * with a body particle the contact force of pair_fb_contact.  Used by
- * celij_/self_bc_monaghan_floatingbodies_riemannconservative_2d. */
+ * celij_/self_bc_monaghan_floatingbodies_riemannconservative_2d; twin of
+ * legacy_f/pair_Monaghan_FloatingBodies_RiemannConservative_2D.f. */
 #ifndef MSPH_PAIR_MONAGHAN_FLOATINGBODIES_RIEMANNCONSERVATIVE_2D_H
 #define MSPH_PAIR_MONAGHAN_FLOATINGBODIES_RIEMANNCONSERVATIVE_2D_H
 

@@ -78,7 +78,7 @@ refused "a body beyond nb" "$w/range" '^msph: Floating_Bodies.txt line 12: last 
 setup "$w/riemann" "$W5"; indat "$w/riemann" 41 1
 refused "a Riemann solver with bodies" "$w/riemann" '^msph: INDAT line 41: iRiemannSolver: 1'
 setup "$w/riemann2" "$W5"; indat "$w/riemann2" 41 2
-refused "Riemann option 2 with Dalrymple bodies" "$w/riemann2" '^msph: INDAT line 41: iRiemannSolver: Riemann solvers with floating bodies are not supported'
+refused "Riemann option 2 with Dalrymple bodies" "$w/riemann2" '^msph: INDAT line 41: iRiemannSolver: 2: a Riemann solver needs repulsive \(Monaghan\) boundaries'
 setup "$w/perimon" "$W6"; indat "$w/perimon" 6 1
 refused "x-periodic bodies with repulsive boundaries" "$w/perimon" '^msph: INDAT line 6: i_periodicOBs\(1\): x-periodic floating bodies with repulsive boundaries are not supported'
 
