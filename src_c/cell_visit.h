@@ -32,6 +32,8 @@
  * it with the run's once, at the end (pair_visit_end). */
 struct sph_visit_acc {
     float visc_dt;
+    int riemann_fail; /* a Riemann pair found no HLLC branch (NaN states,
+                         riemann-and-corrections.md 4.6 item 5, 11 #3) */
 };
 
 typedef void (*sph_pair_fn)(struct sph_state *s, struct sph_visit_acc *acc,

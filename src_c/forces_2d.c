@@ -34,6 +34,9 @@ int forces_2d(struct sph_state *s)
         ac_conservative_2d(s);
     else
         ac_2d(s);
+    /* a failed Riemann pair (pair_visit_end) */
+    if (s->ii->iRiemannSolver != 0 && s->err.status == MSPH_ERUN)
+        return MSPH_ERUN;
     if (msph) {
         fcurv_function(s);
         cohesion_function(s);

@@ -45,7 +45,7 @@ pair_monaghan_floatingbodies_riemannconservative_2d(struct sph_state *s,
     (void)pair_prepare(s, &q, i, j, drx, drz, rr2);
     pair_monitor(acc, &q);
     if (i > nb && j > nb)
-        riemann_c_fluid(s, &q);
+        riemann_c_fluid(s, acc, &q);
     else if (i > nb)
         pair_fb_riemann_c_wall(s, &q, i, j, 1.0f);
     else if (j > nb)

@@ -55,14 +55,17 @@ static inline void riemann_c_rates(struct sph_state *s,
 
 /* a fluid pair (7.3), shared with the floating-body variant */
 static inline __attribute__((always_inline)) void
-riemann_c_fluid(struct sph_state *s, struct sph_pair *q)
+riemann_c_fluid(struct sph_state *s, struct sph_visit_acc *acc,
+                struct sph_pair *q)
 {
     int i = q->i, j = q->j;
     struct riemann_c_diff d = riemann_c_diff(s, i, j);
     struct riemann_state a;
-    /* status 1 only with NaN states (11 item 3) */
-    (void)approx_riemannsolver_conservative_2d(s, i, j, q->drx, q->drz,
-                                               q->rr2, &d, &a);
+    /* status 1 only with NaN states: the visit records the error
+     * (pair_visit_end; 11 item 3) */
+    if (approx_riemannsolver_conservative_2d(s, i, j, q->drx, q->drz, q->rr2,
+                                             &d, &a))
+        acc->riemann_fail = 1;
     struct riemann_nc_weights g = riemann_nc_weights(s, q);
     riemann_c_flux(s, i, j, &g, &a);
     gradients_calc_conservative_2d(s, q, &d);
@@ -85,7 +88,7 @@ pair_monaghan_riemannconservative_2d(struct sph_state *s, struct sph_visit_acc *
     pair_monitor(acc, &q);
     float fx, fz;
     if (i > nb && j > nb) {
-        riemann_c_fluid(s, &q);
+        riemann_c_fluid(s, acc, &q);
     } else if (i > nb) {
         monaghanbc_2d(s, i, j, drx, drz, q.dux, q.dwz, &fx, &fz);
         s->ax[i] = s->ax[i] + fx * s->rhop[i];

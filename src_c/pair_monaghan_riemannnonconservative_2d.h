@@ -86,9 +86,10 @@ pair_monaghan_riemannnonconservative_2d(struct sph_state *s, struct sph_visit_ac
     (void)pair_prepare(s, &q, i, j, drx, drz, rr2);
     pair_monitor(acc, &q);
     struct riemann_state a;
-    /* a status of 1 only comes with NaN states, which then reach the
-     * output checks (riemann-and-corrections.md 11 item 3) */
-    (void)approx_riemannsolver_nonconservative_2d(s, i, j, drx, drz, rr2, &a);
+    /* status 1 only with NaN states: the visit records the error
+     * (pair_visit_end; riemann-and-corrections.md 11 item 3) */
+    if (approx_riemannsolver_nonconservative_2d(s, i, j, drx, drz, rr2, &a))
+        acc->riemann_fail = 1;
     struct riemann_nc_weights g = riemann_nc_weights(s, &q);
     riemann_nc_pressure(s, i, j, &g, a.p);
     pair_gradients(s, &q);

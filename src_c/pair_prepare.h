@@ -80,6 +80,11 @@ static inline void pair_visit_end(struct sph_state *s,
 {
     s->sr->visc_dt =
         acc->visc_dt > s->sr->visc_dt ? acc->visc_dt : s->sr->visc_dt;
+    if (acc->riemann_fail && s->err.status != MSPH_ERUN)
+        msph_error_set(&s->err, MSPH_ERUN, "Riemann solver", 0,
+                       "Riemann solver",
+                       "non-finite pair state (spec "
+                       "riemann-and-corrections.md 4.6, 11 #3)");
 }
 
 /* the velocity-gradient sums of the pair (algorithm.md 5.8, 17.6); only

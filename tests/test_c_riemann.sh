@@ -4,7 +4,8 @@
 #  1. the pure functions against values worked out by hand from the spec:
 #     the beta-minmod limiter (5.2: unclipped, clipped towards i or j, the
 #     delta_j <= 0 branch, delta_j = 0) and the HLLC interface state of a
-#     head-on compression (4.3-4.7: star-L sampling, rho_a, p_a);
+#     head-on compression (4.3-4.7: star-L sampling, rho_a, p_a), and
+#     the failure status of a NaN state (4.6 item 5, 11 #3);
 #  2. byte identity of every solver file of the four Riemann references
 #     for msph, and the conservative note: line (11 #6) in exactly the
 #     conservative runs;
@@ -60,6 +61,12 @@ int main(void)
         printf("star state: st %d frame (%g,%g) rho_a %g u_a %g w_a %g "
                "p_a %g, want 1111.11 0 0 15582.1\n", st, cth, sth, a.rho,
                a.u, a.w, a.p);
+        bad = 1;
+    }
+    /* a NaN state takes no HLLC branch: status 1 (4.6 item 5) */
+    struct riemann_side n = {NAN, 0.0f, 1000.0f};
+    if (riemann_star_2d(&k, cth, sth, n, r, 0.0f, 0.0f, 1, &a) != 1) {
+        printf("NaN state: status 0, want 1\n");
         bad = 1;
     }
     return bad;
