@@ -9,6 +9,7 @@
 #include "ac_kgc_2d.h"
 #include "ac_prepare_2d.h"
 #include "cell_pairs_2d.h"
+#include "riemann_keep_sums_2d.h"
 #include "sph_pass.h"
 
 void ac_2d(struct sph_state *s)
@@ -29,6 +30,8 @@ void ac_2d(struct sph_state *s)
         ac_prepare_2d(s, i);
     for (int i = nstart; i <= np; i++) {
         ac_prepare_2d(s, i);
+        if (ii->iRiemannSolver == 2)
+            riemann_keep_sums_2d(s, i);
         s->dudx[i] = 0.0f;
         s->dudz[i] = 0.0f;
         s->dwdx[i] = 0.0f;

@@ -6,6 +6,8 @@
 
 #include <stdio.h>
 
+#include "check_riemann_2d.h"
+
 /* the C twins of legacy_f/indat_bad_2D.f and indat_bad_real_2D.f: the
  * record of an unusable INDAT value (the legacy stops; C returns) */
 static int bad_int(struct sph_state *s, int status, int line, const char *item,
@@ -96,9 +98,9 @@ int check_indat_2d(struct sph_state *s)
     if (ii->i_kernelcorrection < 0 || ii->i_kernelcorrection > 2)
         return bad_int(s, E, 40, "i_kernelcorrection", ii->i_kernelcorrection,
                        "must be 0, 1 (KC) or 2 (KGC)");
-    if (ii->iRiemannSolver != 0 && !(ii->iRiemannSolver == 2 && ii->IBC == 2))
-        return bad_int(s, S, 41, "iRiemannSolver", ii->iRiemannSolver,
-                       "Riemann solvers are not supported");
+    int st = check_riemann_2d(s);
+    if (st != MSPH_OK)
+        return st;
     if (ii->i_algorithm == 2 && ii->ndt_VerletPerform < 1)
         return bad_int(s, E, 45, "ndt_VerletPerform", ii->ndt_VerletPerform,
                        "must be at least 1 with Verlet");

@@ -12,6 +12,7 @@
 #include "check_indat_2d.h"
 #include "color_index.h"
 #include "eos_update.h"
+#include "ini_conservative_2d.h"
 #include "getdata_dumps_2d.h"
 #include "list_directed.h"
 #include "read_microsph_2d.h"
@@ -285,6 +286,8 @@ int getdata_2d(struct sph_state *s)
         s->iflag[i] = 1;
         s->pVol[i] = s->pm[i] / s->rhop[i];
     }
+    if (ii->iRiemannSolver == 1)
+        ini_conservative_2d(s);
     if (ii->i_algorithm == 2) {
         for (int i = 1; i <= ii->np; i++) {
             s->xo[i] = s->xp[i];
