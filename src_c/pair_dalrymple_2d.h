@@ -17,18 +17,18 @@ pair_dalrymple_kercor(struct sph_state *s, struct sph_visit_acc *acc, int i,
     struct sph_pair q;
     float pmp = pair_prepare(s, &q, i, j, drx, drz, rr2, kcor);
     pair_monitor(acc, &q);
-    pair_pressure(s, &q, pmp);
+    pair_pressure(s, &q, pmp, kcor);
     if (s->ii->i_viscos == 3)
-        pair_gradients(s, &q);
+        pair_gradients(s, &q, kcor);
     float termi, termj;
     q.visc = pair_visc(s, i, j);
     viscosity_2d(s, &q, &termi, &termj);
-    pair_energy(s, &q, pmp, termi, termj);
-    pair_continuity(s, &q);
+    pair_energy(s, &q, pmp, termi, termj, kcor);
+    pair_continuity(s, &q, kcor);
     pair_xsph(s, &q);
     if (s->si->iSnapshot == 1 && s->ii->i_vort == 1 && i > s->ii->nb &&
         j > s->ii->nb)
-        pair_vorticity(s, &q);
+        pair_vorticity(s, &q, kcor);
 }
 
 /* the pair functions (sph_pair_fn) of the three kernel corrections */

@@ -13,7 +13,8 @@
 #include "viscosity_2d.h"
 
 /* the pressure force of the pair: fluid per unit mass, body particles
- * times their mass, nothing for index <= nbfm (3.2 step 9) */
+ * times their mass, nothing for index <= nbfm (3.2 step 9); one gradient
+ * (no KGC with bodies) */
 static inline void pair_pressure_bodies(struct sph_state *s,
                                         const struct sph_pair *q, float pmp)
 {
@@ -26,11 +27,11 @@ static inline void pair_pressure_bodies(struct sph_state *s,
         s->az[i] = s->az[i] - s->pm[j] * pmp * q->frz * s->pm[i];
     }
     if (j > nb) {
-        s->ax[j] = s->ax[j] + s->pm[i] * pmp * q->frxj;
-        s->az[j] = s->az[j] + s->pm[i] * pmp * q->frzj;
+        s->ax[j] = s->ax[j] + s->pm[i] * pmp * q->frx;
+        s->az[j] = s->az[j] + s->pm[i] * pmp * q->frz;
     } else if (j > nbfm) {
-        s->ax[j] = s->ax[j] + s->pm[i] * pmp * q->frxj * s->pm[j];
-        s->az[j] = s->az[j] + s->pm[i] * pmp * q->frzj * s->pm[j];
+        s->ax[j] = s->ax[j] + s->pm[i] * pmp * q->frx * s->pm[j];
+        s->az[j] = s->az[j] + s->pm[i] * pmp * q->frz * s->pm[j];
     }
 }
 
@@ -45,16 +46,16 @@ pair_dalrymple_fb_kercor(struct sph_state *s, struct sph_visit_acc *acc, int i,
     pair_monitor(acc, &q);
     pair_pressure_bodies(s, &q, pmp);
     if (s->ii->i_viscos == 3)
-        pair_gradients(s, &q);
+        pair_gradients(s, &q, kcor);
     float termi, termj;
     q.visc = pair_visc(s, i, j);
     viscosity_2d(s, &q, &termi, &termj);
-    pair_energy(s, &q, pmp, termi, termj);
-    pair_continuity(s, &q);
+    pair_energy(s, &q, pmp, termi, termj, kcor);
+    pair_continuity(s, &q, kcor);
     pair_xsph(s, &q);
     if (s->si->iSnapshot == 1 && s->ii->i_vort == 1 && i > s->ii->nb &&
         j > s->ii->nb)
-        pair_vorticity(s, &q);
+        pair_vorticity(s, &q, kcor);
 }
 
 /* the pair functions (sph_pair_fn) of the three kernel corrections */

@@ -32,17 +32,17 @@ pair_monaghan_kercor(struct sph_state *s, struct sph_visit_acc *acc, int i,
     pair_monitor(acc, &q);
     float fxbp, fzbp, tau_w;
     if (i > nb && j > nb) {
-        pair_pressure(s, &q, pmp);
+        pair_pressure(s, &q, pmp, kcor);
         if (s->ii->i_viscos == 3)
-            pair_gradients(s, &q);
+            pair_gradients(s, &q, kcor);
         float termi, termj;
         q.visc = pair_visc(s, i, j);
         viscosity_2d(s, &q, &termi, &termj);
-        pair_continuity(s, &q);
-        pair_energy(s, &q, pmp, termi, termj);
+        pair_continuity(s, &q, kcor);
+        pair_energy(s, &q, pmp, termi, termj, kcor);
         pair_xsph(s, &q);
         if (s->si->iSnapshot == 1 && s->ii->i_vort == 1)
-            pair_vorticity(s, &q);
+            pair_vorticity(s, &q, kcor);
     } else if (i > nb) {
         monaghanbc_2d(s, i, j, drx, drz, q.dux, q.dwz, &fxbp, &fzbp);
         s->ax[i] = s->ax[i] + fxbp;
@@ -54,7 +54,8 @@ pair_monaghan_kercor(struct sph_state *s, struct sph_visit_acc *acc, int i,
         monaghanbc_2d(s, j, i, -drx, -drz, -q.dux, -q.dwz, &fxbp, &fzbp);
         s->ax[j] = s->ax[j] + fxbp;
         s->az[j] = s->az[j] + fzbp;
-        tau_w = pair_wall_friction(s, &q, j, q.frxj, q.frzj);
+        tau_w = pair_wall_friction(s, &q, j, pair_gjx(&q, kcor),
+                                   pair_gjz(&q, kcor));
         s->ax[j] = s->ax[j] - tau_w * q.dux;
         s->az[j] = s->az[j] - tau_w * q.dwz;
     }

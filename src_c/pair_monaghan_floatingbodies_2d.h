@@ -18,25 +18,26 @@
 #include "pair_prepare.h"
 #include "viscosity_2d.h"
 
-/* a fluid pair (3.3, both fluid) */
+/* a fluid pair (3.3, both fluid); one gradient for i and j (no KGC with
+ * bodies, SPH_KERCOR_NONE for the helpers) */
 static inline __attribute__((always_inline)) void
 pair_fb_fluid(struct sph_state *s, struct sph_pair *q, float pmp, int iself)
 {
     int i = q->i, j = q->j;
-    pair_pressure(s, q, pmp);
+    pair_pressure(s, q, pmp, SPH_KERCOR_NONE);
     if (s->ii->i_viscos == 3)
-        pair_gradients(s, q);
+        pair_gradients(s, q, SPH_KERCOR_NONE);
     float termi, termj;
     q->visc = pair_visc(s, i, j);
     viscosity_2d(s, q, &termi, &termj);
-    pair_continuity(s, q);
+    pair_continuity(s, q, SPH_KERCOR_NONE);
     if (iself) {
         float en = 0.5f * pmp * (q->frx * q->dux + q->frz * q->dwz);
         s->aTE[i] = s->aTE[i] + s->pm[j] * (en + termj);
         s->aTE[j] = s->aTE[j] + s->pm[i] * (en + termj);
         pair_xsph(s, q);
     } else {
-        pair_energy(s, q, pmp, termi, termj);
+        pair_energy(s, q, pmp, termi, termj, SPH_KERCOR_NONE);
         float fxi = s->pm[j] * q->wab * q->robar;
         s->xcor[i] = s->xcor[i] - q->dux * fxi;
         s->zcor[i] = s->zcor[i] - q->dwz * fxi;
@@ -45,7 +46,7 @@ pair_fb_fluid(struct sph_state *s, struct sph_pair *q, float pmp, int iself)
         s->zcor[j] = s->zcor[j] + q->dwz * fxj;
     }
     if (s->si->iSnapshot == 1 && s->ii->i_vort == 1)
-        pair_vorticity(s, q);
+        pair_vorticity(s, q, SPH_KERCOR_NONE);
 }
 
 /* fluid f with boundary particle b; sgn = 1 when f is i of the pair, -1

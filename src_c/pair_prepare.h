@@ -94,9 +94,23 @@ static inline void pair_visit_end(struct sph_state *s,
         acc->visc_dt > s->sr->visc_dt ? acc->visc_dt : s->sr->visc_dt;
 }
 
+/* j's kernel gradient: G_j under KGC, else the pair's one gradient, so
+ * that a copy without KGC (kcor a constant of each inlined copy) computes
+ * j's terms from (frx, frz) as before */
+static inline float pair_gjx(const struct sph_pair *q, int kcor)
+{
+    return kcor == SPH_KERCOR_KGC ? q->frxj : q->frx;
+}
+
+static inline float pair_gjz(const struct sph_pair *q, int kcor)
+{
+    return kcor == SPH_KERCOR_KGC ? q->frzj : q->frz;
+}
+
 /* the velocity-gradient sums of the pair (algorithm.md 5.8, 17.6); only
  * the SPS model reads them */
-static inline void pair_gradients(struct sph_state *s, const struct sph_pair *q)
+static inline void pair_gradients(struct sph_state *s, const struct sph_pair *q,
+                                  int kcor)
 {
     int i = q->i, j = q->j;
     float gx = s->pVol[j] * q->frx;
@@ -105,8 +119,8 @@ static inline void pair_gradients(struct sph_state *s, const struct sph_pair *q)
     s->dudz[i] = s->dudz[i] - q->dux * gz;
     s->dwdx[i] = s->dwdx[i] - q->dwz * gx;
     s->dwdz[i] = s->dwdz[i] - q->dwz * gz;
-    gx = s->pVol[i] * q->frxj;
-    gz = s->pVol[i] * q->frzj;
+    gx = s->pVol[i] * pair_gjx(q, kcor);
+    gz = s->pVol[i] * pair_gjz(q, kcor);
     s->dudx[j] = s->dudx[j] - q->dux * gx;
     s->dudz[j] = s->dudz[j] - q->dux * gz;
     s->dwdx[j] = s->dwdx[j] - q->dwz * gx;
@@ -115,33 +129,34 @@ static inline void pair_gradients(struct sph_state *s, const struct sph_pair *q)
 
 /* pressure force of the pair on both particles (17.5 step 9) */
 static inline void pair_pressure(struct sph_state *s, const struct sph_pair *q,
-                                 float pmp)
+                                 float pmp, int kcor)
 {
     int i = q->i, j = q->j;
     s->ax[i] = s->ax[i] - s->pm[j] * pmp * q->frx;
     s->az[i] = s->az[i] - s->pm[j] * pmp * q->frz;
-    s->ax[j] = s->ax[j] + s->pm[i] * pmp * q->frxj;
-    s->az[j] = s->az[j] + s->pm[i] * pmp * q->frzj;
+    s->ax[j] = s->ax[j] + s->pm[i] * pmp * pair_gjx(q, kcor);
+    s->az[j] = s->az[j] + s->pm[i] * pmp * pair_gjz(q, kcor);
 }
 
 /* thermal energy rates (17.5 step 12) */
 static inline void pair_energy(struct sph_state *s, const struct sph_pair *q,
-                               float pmp, float termi, float termj)
+                               float pmp, float termi, float termj, int kcor)
 {
     int i = q->i, j = q->j;
     float eni = 0.5f * pmp * (q->frx * q->dux + q->frz * q->dwz);
-    float enj = 0.5f * pmp * (q->frxj * q->dux + q->frzj * q->dwz);
+    float enj =
+        0.5f * pmp * (pair_gjx(q, kcor) * q->dux + pair_gjz(q, kcor) * q->dwz);
     s->aTE[i] = s->aTE[i] + s->pm[j] * (eni + termi);
     s->aTE[j] = s->aTE[j] + s->pm[i] * (enj + termj);
 }
 
 /* density rates (17.5 step 13) */
 static inline void pair_continuity(struct sph_state *s,
-                                   const struct sph_pair *q)
+                                   const struct sph_pair *q, int kcor)
 {
     int i = q->i, j = q->j;
     float dvgw = q->dux * q->frx + q->dwz * q->frz;
-    float dvgwj = q->dux * q->frxj + q->dwz * q->frzj;
+    float dvgwj = q->dux * pair_gjx(q, kcor) + q->dwz * pair_gjz(q, kcor);
     s->ar[i] = s->ar[i] + s->pm[j] * dvgw;
     s->ar[j] = s->ar[j] + s->pm[i] * dvgwj;
 }
@@ -159,15 +174,16 @@ static inline void pair_xsph(struct sph_state *s, const struct sph_pair *q)
 }
 
 /* vorticity sums of a fluid pair on snapshot steps (17.5 step 15) */
-static inline void pair_vorticity(struct sph_state *s, const struct sph_pair *q)
+static inline void pair_vorticity(struct sph_state *s, const struct sph_pair *q,
+                                  int kcor)
 {
     int i = q->i, j = q->j;
     float vki = s->pm[j] / s->rhop[i];
     s->vort_a[i] = s->vort_a[i] + q->dwz * q->frx * vki;
     s->vort_b[i] = s->vort_b[i] + q->dux * q->frz * vki;
     float vkj = s->pm[i] / s->rhop[j];
-    s->vort_a[j] = s->vort_a[j] + q->dwz * q->frxj * vkj;
-    s->vort_b[j] = s->vort_b[j] + q->dux * q->frzj * vkj;
+    s->vort_a[j] = s->vort_a[j] + q->dwz * pair_gjx(q, kcor) * vkj;
+    s->vort_b[j] = s->vort_b[j] + q->dux * pair_gjz(q, kcor) * vkj;
 }
 
 #endif /* MSPH_PAIR_PREPARE_H */

@@ -4,10 +4,15 @@
  * frzj: riemann-and-corrections.md 3.2). */
 #include "viscosity_artificial_2d.h"
 
-void viscosity_artificial_2d(struct sph_state *s, const struct sph_pair *q,
-                             float *termi, float *termj)
+#include "sph_pass.h"
+
+/* the pair's terms; two = 0: one gradient, 1: j's own */
+static inline __attribute__((always_inline)) void
+artificial(struct sph_state *s, const struct sph_pair *q, float *termi,
+           float *termj, int two)
 {
     int i = q->i, j = q->j;
+    float gjx = two ? q->frxj : q->frx, gjz = two ? q->frzj : q->frz;
     float pi_visc;
     if (q->dot <= 0.0f) {
         float amubar = s->ir->h * q->dot / (q->rr2 + s->cr->eta2);
@@ -17,8 +22,17 @@ void viscosity_artificial_2d(struct sph_state *s, const struct sph_pair *q,
     }
     s->ax[i] = s->ax[i] - s->pm[j] * pi_visc * q->frx;
     s->az[i] = s->az[i] - s->pm[j] * pi_visc * q->frz;
-    s->ax[j] = s->ax[j] + s->pm[i] * pi_visc * q->frxj;
-    s->az[j] = s->az[j] + s->pm[i] * pi_visc * q->frzj;
+    s->ax[j] = s->ax[j] + s->pm[i] * pi_visc * gjx;
+    s->az[j] = s->az[j] + s->pm[i] * pi_visc * gjz;
     *termi = 0.5f * pi_visc * (q->frx * q->dux + q->frz * q->dwz);
-    *termj = 0.5f * pi_visc * (q->frxj * q->dux + q->frzj * q->dwz);
+    *termj = 0.5f * pi_visc * (gjx * q->dux + gjz * q->dwz);
+}
+
+void viscosity_artificial_2d(struct sph_state *s, const struct sph_pair *q,
+                             float *termi, float *termj)
+{
+    if (s->ii->i_kernelcorrection != SPH_KERCOR_KGC)
+        artificial(s, q, termi, termj, 0);
+    else
+        artificial(s, q, termi, termj, 1);
 }

@@ -21,17 +21,6 @@ static inline float viscosity_laminar_factor(const struct sph_state *s,
                    ((q->drx * gx + q->drz * gz) / (q->rr2 + s->cr->eta2)));
 }
 
-/* K_j: K_i again when j's gradient is i's (every run but KGC), so that the
- * run without correction forms one factor per pair, as before */
-static inline float viscosity_laminar_factor_j(const struct sph_state *s,
-                                               const struct sph_pair *q,
-                                               float ki)
-{
-    if (q->frxj == q->frx && q->frzj == q->frz)
-        return ki;
-    return viscosity_laminar_factor(s, q, q->frxj, q->frzj);
-}
-
 /* adds the laminar accelerations of factors ki, kj to i and j */
 static inline void viscosity_laminar_apply(struct sph_state *s,
                                            const struct sph_pair *q, float ki,
