@@ -35,8 +35,8 @@ pair_prepare(struct sph_state *s, struct sph_pair *q, int i, int j, xz_t drx,
     q->dux = s->up[i] - s->up[j];
     q->dwz = s->wp[i] - s->wp[j];
     kernel_2d(s, drx, drz, rr2, &q->frx, &q->frz, &q->wab);
-    q->frxj = q->frx;
-    q->frzj = q->frz;
+    /* (frxj, frzj) is set, and read (pair_gjx, the viscosity routines),
+     * only under KGC */
     if (kcor == SPH_KERCOR_KC)
         kernel_correction_kc_2d(s, i, j, q->wab);
     else if (kcor == SPH_KERCOR_KGC)

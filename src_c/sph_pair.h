@@ -17,8 +17,9 @@ struct sph_pair {
     float rr2;        /* squared distance */
     float dux, dwz;   /* u_i - u_j, w_i - w_j */
     float frx, frz;   /* grad_i W: the kernel's, under KGC G_i */
-    float frxj, frzj; /* the gradient for j: (frx, frz), under KGC G_j
-                         (riemann-and-corrections.md 3.2) */
+    float frxj, frzj; /* under KGC the gradient G_j for j (set and read
+                         only then: otherwise j's is (frx, frz);
+                         riemann-and-corrections.md 3.2) */
     float wab;        /* W */
     float rhobar;     /* (rho_i + rho_j)/2 */
     float robar;      /* 2/(rho_i + rho_j) */

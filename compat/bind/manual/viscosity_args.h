@@ -57,7 +57,10 @@ static inline void viscosity_call_fortran(fortran_viscosity_fn f,
     int i = q->i, j = q->j;
     xz_t drx = q->drx, drz = q->drz;
     float rr2 = q->rr2, dux = q->dux, dwz = q->dwz, frx = q->frx;
-    float frz = q->frz, frxj = q->frxj, frzj = q->frzj, dot = q->dot,
+    /* j's gradient is set in the pair only under KGC (pair_prepare.h) */
+    int kgc = msph_common_state()->ii->i_kernelcorrection == 2;
+    float frxj = kgc ? q->frxj : q->frx, frzj = kgc ? q->frzj : q->frz;
+    float frz = q->frz, dot = q->dot,
           rhobar = q->rhobar, robar = q->robar;
     float cbar = q->cbar;
     msph_common_state()->mr->visc_pair = q->visc;
