@@ -42,7 +42,7 @@ pair_monaghan_floatingbodies_riemannconservative_2d(struct sph_state *s,
 {
     int nb = s->ii->nb;
     struct sph_pair q;
-    (void)pair_prepare(s, &q, i, j, drx, drz, rr2);
+    (void)pair_prepare(s, &q, i, j, drx, drz, rr2, SPH_KERCOR_NONE);
     pair_monitor(acc, &q);
     if (i > nb && j > nb)
         riemann_c_fluid(s, acc, &q);

@@ -75,7 +75,7 @@ riemann_c_fluid(struct sph_state *s, struct sph_visit_acc *acc,
     riemann_c_rates(s, q, &g, &a);
     pair_xsph(s, q);
     if (s->si->iSnapshot == 1 && s->ii->i_vort == 1)
-        pair_vorticity(s, q);
+        pair_vorticity(s, q, SPH_KERCOR_NONE);
 }
 
 static inline __attribute__((always_inline)) void
@@ -84,7 +84,7 @@ pair_monaghan_riemannconservative_2d(struct sph_state *s, struct sph_visit_acc *
 {
     int nb = s->ii->nb;
     struct sph_pair q;
-    (void)pair_prepare(s, &q, i, j, drx, drz, rr2);
+    (void)pair_prepare(s, &q, i, j, drx, drz, rr2, SPH_KERCOR_NONE);
     pair_monitor(acc, &q);
     float fx, fz;
     if (i > nb && j > nb) {

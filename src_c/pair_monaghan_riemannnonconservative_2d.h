@@ -83,7 +83,7 @@ pair_monaghan_riemannnonconservative_2d(struct sph_state *s, struct sph_visit_ac
         return;
     }
     struct sph_pair q;
-    (void)pair_prepare(s, &q, i, j, drx, drz, rr2);
+    (void)pair_prepare(s, &q, i, j, drx, drz, rr2, SPH_KERCOR_NONE);
     pair_monitor(acc, &q);
     struct riemann_state a;
     /* status 1 only with NaN states: the visit records the error
@@ -92,7 +92,7 @@ pair_monaghan_riemannnonconservative_2d(struct sph_state *s, struct sph_visit_ac
         acc->riemann_fail = 1;
     struct riemann_nc_weights g = riemann_nc_weights(s, &q);
     riemann_nc_pressure(s, i, j, &g, a.p);
-    pair_gradients(s, &q);
+    pair_gradients(s, &q, SPH_KERCOR_NONE);
     pair_gradients_rho_e(s, &q);
     float termi, termj;
     q.visc = pair_visc(s, i, j);
@@ -100,7 +100,7 @@ pair_monaghan_riemannnonconservative_2d(struct sph_state *s, struct sph_visit_ac
     riemann_nc_continuity_energy(s, i, j, &g, &a);
     pair_xsph(s, &q);
     if (s->si->iSnapshot == 1 && s->ii->i_vort == 1)
-        pair_vorticity(s, &q);
+        pair_vorticity(s, &q, SPH_KERCOR_NONE);
 }
 
 #endif /* MSPH_PAIR_MONAGHAN_RIEMANNNONCONSERVATIVE_2D_H */
