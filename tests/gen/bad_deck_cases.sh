@@ -26,7 +26,7 @@ setline 20 0,2,0 > "$TMP/deck.txt";                    check periodic_flag_2 20 
 setline 10 2 > "$TMP/deck.txt";                        check eos_ideal_gas 10 "equation of state"
 setline 10 3 > "$TMP/deck.txt";                        check eos_morris 10 "equation of state"
 setline 10 4 > "$TMP/deck.txt";                        check eos_4 10 "equation of state"
-setline 6 2 > "$TMP/deck.txt";                         check kernel_correction 6 "kernel correction"
+setline 6 3 > "$TMP/deck.txt";                         check kernel_correction 6 "kernel correction"
 setline 37 1 > "$TMP/deck.txt";                        check riemann 37 "Riemann solver"
 setline 39 3 > "$TMP/deck.txt";                        check precision_3 39 "position precision"
 setline 2 4 > "$TMP/deck.txt";                         check kernel_4 2 "kernel"
