@@ -33,7 +33,12 @@ deck_of() { ls inputs/short/"$1"_*.txt; }
 # run_ref_folder W DIR PROG: the solver inputs of reference folder W<n>_* in
 # DIR (precision_kind.2D from the deck's last answer), PROG run there
 run_ref_folder() {
-  local r; r=$(ls -d "$REF/$1"_* | head -1); local d=$2 f pf k
+  local r d=$2 f pf k
+  # W<n> is the folder W<n>_*, W<n>/VARIANT a variant inside it
+  case $1 in
+    */*) r=$(ls -d "$REF/${1%%/*}"_* | head -1)/${1#*/} ;;
+    *) r=$(ls -d "$REF/$1"_* | head -1) ;;
+  esac
   mkdir -p "$d"
   for f in INDAT IPART gate wavemaker Tsunami_Landslide.txt Floating_Bodies.txt NORMALS.init matlabin; do
     [ -e "$r/$f" ] && cp "$r/$f" "$d/"
@@ -76,6 +81,14 @@ declare -A MAP=(
   [celij_bc_dalrymple_floatingbodies_2d]="s12 W5" [self_bc_dalrymple_floatingbodies_2d]="s12 W5"
   [celij_bc_monaghan_floatingbodies_2d]="s13 W6" [self_bc_monaghan_floatingbodies_2d]="s13 W6"
   [monaghanbc_floatingbodies_2d]="s13 W6" [rigid_body_motion_2d]="s12 s13 W5 W6"
+  [celij_bc_monaghan_riemannnonconservative_2d]="W9" [self_bc_monaghan_riemannnonconservative_2d]="W9"
+  [riemann_keep_sums_2d]="W9" [check_riemann_2d]="W9 W13" [step_predictor_corrector_conservative_2d]="W8"
+  [ac_conservative_2d]="W13" [ac_prepare_conservative_2d]="W13" [correct_conservative_2d]="W13"
+  [ini_conservative_2d]="W13" [riemann_save_conservative_2d]="W13" [riemann_state_conservative_2d]="W13"
+  [variable_time_step_conservative_2d]="W13" [step_symplectic_conservative_2d]="W13"
+  [celij_bc_monaghan_riemannconservative_2d]="W13" [self_bc_monaghan_riemannconservative_2d]="W13"
+  [celij_bc_monaghan_floatingbodies_riemannconservative_2d]="W6/riemann_conservative_variant"
+  [self_bc_monaghan_floatingbodies_riemannconservative_2d]="W6/riemann_conservative_variant"
   [ac_kc_2d]="W10" [ac_kgc_2d]="W11" [pre_celij_kgc_2d]="W11" [pre_self_kgc_2d]="W11"
 )
 
@@ -88,7 +101,11 @@ check_hybrid() {
   for k in $decks; do
     if [ "${k#W}" != "$k" ]; then
       if [ ! -d "$REF" ]; then bad="$bad $k(no $REF)"; continue; fi
-      local r; r=$(ls -d "$REF/$k"_* | head -1)
+      local r
+      case $k in
+        */*) r=$(ls -d "$REF/${k%%/*}"_* | head -1)/${k#*/} ;;
+        *) r=$(ls -d "$REF/$k"_* | head -1) ;;
+      esac
       run_ref_folder "$k" "$out/$k" "$BIN/hy_$name" || { bad="$bad $k(run failed)"; continue; }
       local files; files=$(cd "$r" && ls $SOLVER_FILES_GLOB 2>/dev/null)
       local diff; diff=$(cmp_files "$r" "$out/$k" $files)
@@ -121,5 +138,5 @@ fi
   for m in $mods; do echo "$m ${MAP[$m]:-s04 s05}"; done |
     xargs -P 2 -L 1 bash -c 'check_hybrid "$0" "$0" "${*}"'
 run_refs $(for d in inputs/short/*.txt; do basename "$d" | cut -d_ -f1; done)
-all_decks="$(for d in inputs/short/*.txt; do basename "$d" | cut -d_ -f1; done | tr '\n' ' ')W1 W2 W3 W4 W5 W6 W7"
+all_decks="$(for d in inputs/short/*.txt; do basename "$d" | cut -d_ -f1; done | tr '\n' ' ')W1 W2 W3 W4 W5 W6 W7 W8 W9 W10 W11 W13 W6/riemann_conservative_variant"
 check_hybrid all "$mods" "$all_decks"
