@@ -3,7 +3,7 @@ REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 BIN=${MSPH_BIN:-$REPO/build/bin}   # MSPH_BIN: test other builds (make test-sanitize)
 REF=${SPHYSICS_REF:-$REPO/../shared/sphysics-ref}
 GEN_FILES="INDAT IPART matlabin gate obstacle wavemaker fort.66 Floating_Bodies.txt Tsunami_Landslide.txt Benchmark_4_initialPositions.dat NORMALS.init RESTART"
-SOLVER_FILES_GLOB="PART_* DETPART_* VORT_* EPART DT ENERGY RESTART Floating_Bodies.RESTART MovingBodyHistory.out"
+SOLVER_FILES_GLOB="PART_* DETPART_* VORT_* EPART DT ENERGY RESTART Floating_Bodies.RESTART MovingBodyHistory.out fort.34"
 tmpdir() { mktemp -d "${TMPDIR:-/tmp}/msph-test.XXXXXX"; }
 pass() { echo "PASS $*"; }
 fail() { echo "FAIL $*"; FAILED=1; }
