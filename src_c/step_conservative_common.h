@@ -6,6 +6,7 @@
 #ifndef MSPH_STEP_CONSERVATIVE_COMMON_H
 #define MSPH_STEP_CONSERVATIVE_COMMON_H
 
+#include "dump_keep_rates_2d.h"
 #include "forces_2d.h"
 #include "movingobjects_2d.h"
 #include "riemann_save_conservative_2d.h"
@@ -25,6 +26,8 @@ static inline int step_conservative_first_half(struct sph_state *s,
         variable_time_step_conservative_2d(s);
         *dt_p = s->sr->dtnew;
     }
+    if (s->du->ndump > 0)
+        dump_keep_rates_2d(s);
     for (int i = nstart; i <= np; i++)
         riemann_save_conservative_2d(s, i);
     for (int i = nstart; i <= np; i++) {
