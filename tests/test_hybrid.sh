@@ -81,15 +81,15 @@ declare -A MAP=(
   [celij_bc_dalrymple_floatingbodies_2d]="s12 W5" [self_bc_dalrymple_floatingbodies_2d]="s12 W5"
   [celij_bc_monaghan_floatingbodies_2d]="s13 W6" [self_bc_monaghan_floatingbodies_2d]="s13 W6"
   [monaghanbc_floatingbodies_2d]="s13 W6" [rigid_body_motion_2d]="s12 s13 W5 W6"
-  [celij_bc_monaghan_riemannnonconservative_2d]="W9" [self_bc_monaghan_riemannnonconservative_2d]="W9"
-  [riemann_keep_sums_2d]="W9" [check_riemann_2d]="W9 W13" [step_predictor_corrector_conservative_2d]="W8"
-  [ac_conservative_2d]="W13" [ac_prepare_conservative_2d]="W13" [correct_conservative_2d]="W13"
-  [ini_conservative_2d]="W13" [riemann_save_conservative_2d]="W13" [riemann_state_conservative_2d]="W13"
-  [variable_time_step_conservative_2d]="W13" [step_symplectic_conservative_2d]="W13"
-  [celij_bc_monaghan_riemannconservative_2d]="W13" [self_bc_monaghan_riemannconservative_2d]="W13"
-  [celij_bc_monaghan_floatingbodies_riemannconservative_2d]="W6/riemann_conservative_variant"
-  [self_bc_monaghan_floatingbodies_riemannconservative_2d]="W6/riemann_conservative_variant"
-  [ac_kc_2d]="W10" [ac_kgc_2d]="W11" [pre_celij_kgc_2d]="W11" [pre_self_kgc_2d]="W11"
+  [celij_bc_monaghan_riemannnonconservative_2d]="s16" [self_bc_monaghan_riemannnonconservative_2d]="s16"
+  [riemann_keep_sums_2d]="s16" [check_riemann_2d]="s15 s16" [step_predictor_corrector_conservative_2d]="s15"
+  [ac_conservative_2d]="s15 s19" [ac_prepare_conservative_2d]="s15" [correct_conservative_2d]="s15"
+  [ini_conservative_2d]="s15" [riemann_save_conservative_2d]="s15 s19" [riemann_state_conservative_2d]="s15 s19"
+  [variable_time_step_conservative_2d]="s15 s19" [step_symplectic_conservative_2d]="s19"
+  [celij_bc_monaghan_riemannconservative_2d]="s15" [self_bc_monaghan_riemannconservative_2d]="s15"
+  [celij_bc_monaghan_floatingbodies_riemannconservative_2d]="s19"
+  [self_bc_monaghan_floatingbodies_riemannconservative_2d]="s19"
+  [ac_kc_2d]="s17" [ac_kgc_2d]="s18" [pre_celij_kgc_2d]="s18" [pre_self_kgc_2d]="s18"
 )
 
 # check_hybrid NAME "MODULES" "DECKS": build, run each deck, compare
@@ -138,5 +138,5 @@ fi
   for m in $mods; do echo "$m ${MAP[$m]:-s04 s05}"; done |
     xargs -P 2 -L 1 bash -c 'check_hybrid "$0" "$0" "${*}"'
 run_refs $(for d in inputs/short/*.txt; do basename "$d" | cut -d_ -f1; done)
-all_decks="$(for d in inputs/short/*.txt; do basename "$d" | cut -d_ -f1; done | tr '\n' ' ')W1 W2 W3 W4 W5 W6 W7 W8 W9 W10 W11 W13 W6/riemann_conservative_variant"
+all_decks="$(for d in inputs/short/*.txt; do basename "$d" | cut -d_ -f1; done | tr '\n' ' ')W1 W2 W3 W4 W5 W6 W7 W10 W11 W13"
 check_hybrid all "$mods" "$all_decks"
