@@ -6,9 +6,10 @@
 #     delta_j <= 0 branch, delta_j = 0) and the HLLC interface state of a
 #     head-on compression (4.3-4.7: star-L sampling, rho_a, p_a), and
 #     the failure status of a NaN state (4.6 item 5, 11 #3);
-#  2. byte identity of every solver file of the four Riemann references
-#     for msph, and the conservative note: line (11 #6) in exactly the
-#     conservative runs;
+#  2. the conservative note: line (11 #6) in exactly the conservative
+#     short decks (s15, s19; none in s16); byte identity of the four
+#     Riemann references for msph is checked by
+#     tests/test_msph_sphysics_ref.sh;
 #  3. refusals before any output file: a Riemann solver with Dalrymple
 #     boundaries (the legacy never calls it, 11 #1-2), an unknown option,
 #     the conservative solver with Verlet (11 #4), the non-conservative
@@ -82,23 +83,22 @@ fi
 
 if [ ! -d "$REF" ]; then skip "riemann (C): $REF not found"; exit $FAILED; fi
 NOTE='^note: conservative Riemann solver: .*riemann-and-corrections.md 7.5, 7.6, 11 #6\)'
-# 2. the four references
-for fo in W9_box_riemann_nonconservative_tvd_symplectic_wendland_double:0 \
-          W13_box_riemann_conservative_first_order_symplectic_gaussian_double:1 \
-          W8_box_riemann_conservative_tvd_pc_cubic:1 \
-          W6_box_floating_two_bodies_monaghan/riemann_conservative_variant:1; do
-  f=${fo%%:*}; nn=${fo#*:}; r=$REF/$f
-  if [ ! -d "$r" ]; then skip "riemann (C) $f: not in $REF"; continue; fi
-  out=$(KEEP=1 TMPDIR=$w SOLVE="$MSPH solve" "$REPO/tests/tools/check_ref_solver.sh" "$r" "riemann (C) $f")
-  echo "$out" | grep -E '^(PASS|FAIL)'
-  echo "$out" | grep -q '^FAIL' && FAILED=1
-  d=$(echo "$out" | sed -n 's/^run folder: //p')
-  if [ -n "$d" ] && [ -f "$d/solve.log" ]; then
-    n=$(grep -cE "$NOTE" "$d/solve.log")
-    [ "$n" = "$nn" ] && pass "riemann (C) $f: $n note: line(s) of the conservative formulation" ||
-      fail "riemann (C) $f: $n note: lines of the conservative formulation, expected $nn"
+# 2. the note lines
+# the note: line of the conservative formulation, once in a conservative
+# run and never in a non-conservative one (the short decks of the family;
+# byte identity of W8, W9, W13 and W6/riemann_conservative_variant is
+# checked by tests/test_*_sphysics_ref.sh)
+for dn in s16_riemann_nonconservative_tvd_symplectic_wendland_double:0 \
+          s15_riemann_conservative_tvd_pc_cubic:1 \
+          s19_floating_bodies_riemann_conservative_symplectic:1; do
+  n0=${dn%%:*}; nn=${dn#*:}; d=$w/notes_$n0
+  if ! GEN="$MSPH gen" GEN_TAKES_PATH=1 SOLVE="$MSPH solve" "$REPO/tests/tools/run_case.sh" "$REPO/inputs/short/$n0.txt" "$d" > /dev/null 2>&1; then
+    fail "riemann (C) $n0: the run failed"; continue
   fi
-  [ -n "$d" ] && rm -rf "$d"
+  n=$(grep -cE "$NOTE" "$d/solve.log")
+  [ "$n" = "$nn" ] && pass "riemann (C) $n0: $n note: line(s) of the conservative formulation" ||
+    fail "riemann (C) $n0: $n note: lines of the conservative formulation, expected $nn"
+  rm -rf "$d"
 done
 
 # 3. refusals

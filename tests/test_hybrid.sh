@@ -115,6 +115,7 @@ check_hybrid() {
     local d; d=$(deck_of "$k"); local n; n=$(basename "$d" .txt)
     GEN=$BIN/SPHYSICSgen_2D SOLVE=$BIN/hy_$name "$REPO/tests/tools/run_case.sh" "$d" "$out/$n" >/dev/null 2>&1 ||
       { bad="$bad $n(run failed)"; continue; }
+    if [ ! -d "$w/ref/$n" ]; then bad="$bad $n(no legacy_f run to compare with)"; continue; fi
     local files; files=$(cd "$w/ref/$n" && ls | grep -v '\.log$')
     local diff; diff=$(cmp_files "$w/ref/$n" "$out/$n" $files)
     [ -n "$diff" ] && bad="$bad $n:$diff"
@@ -134,9 +135,11 @@ if [ -n "${HYBRID_ONLY:-}" ] && [ "$HYBRID_ONLY" != all ]; then
     xargs -P 2 -L 1 bash -c 'check_hybrid "$0" "$0" "${*}"'
   exit 0
 fi
+# the legacy_f runs of every short deck first: the module hybrids and the
+# all-modules hybrid are compared with them
+run_refs $(for d in inputs/short/*.txt; do basename "$d" | cut -d_ -f1; done)
 [ "${HYBRID_ONLY:-}" = all ] ||
   for m in $mods; do echo "$m ${MAP[$m]:-s04 s05}"; done |
     xargs -P 2 -L 1 bash -c 'check_hybrid "$0" "$0" "${*}"'
-run_refs $(for d in inputs/short/*.txt; do basename "$d" | cut -d_ -f1; done)
 all_decks="$(for d in inputs/short/*.txt; do basename "$d" | cut -d_ -f1; done | tr '\n' ' ')W1 W2 W3 W4 W5 W6 W7 W10 W11 W13"
 check_hybrid all "$mods" "$all_decks"

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # The approximate Riemann solvers of legacy_f (issue 14; spec
 # riemann-and-corrections.md 4-8, 11; floating-bodies.md 3.4):
-#  1. byte identity of every solver file of the four Riemann references
-#     (non-conservative TVD symplectic; conservative first-order
-#     symplectic; conservative TVD predictor-corrector; conservative with
-#     floating bodies), and the note: line of the conservative formulation
-#     (11 #6) in those runs, absent from the non-conservative one;
+#  1. the note: line of the conservative formulation (11 #6) in the
+#     conservative short decks (s15, s19), absent from the non-conservative
+#     one (s16); byte identity of the four Riemann references (W8, W9,
+#     W13, W6/riemann_conservative_variant) is checked by
+#     tests/test_legacy_f_sphysics_ref.sh;
 #  2. the MUSCL reconstruction matters: W9 with iTVD = 0 gives another
 #     PART_0001 than the reference (a solver that ignored iTVD would not);
 #  3. refusals before any output file: a Riemann solver with Dalrymple
@@ -22,19 +22,20 @@ W8=$REF/W8_box_riemann_conservative_tvd_pc_cubic
 W6R=$REF/W6_box_floating_two_bodies_monaghan/riemann_conservative_variant
 NOTE='^note: conservative Riemann solver: .*riemann-and-corrections.md 7.5, 7.6, 11 #6\)'
 
-for fo in W9_box_riemann_nonconservative_tvd_symplectic_wendland_double:0 \
-          W13_box_riemann_conservative_first_order_symplectic_gaussian_double:1 \
-          W8_box_riemann_conservative_tvd_pc_cubic:1 \
-          W6_box_floating_two_bodies_monaghan/riemann_conservative_variant:1; do
-  f=${fo%%:*}; nn=${fo#*:}; r=$REF/$f
-  if [ ! -d "$r" ]; then skip "riemann $f: not in $REF"; continue; fi
-  out=$(KEEP=1 TMPDIR=$w "$REPO/tests/tools/check_ref_solver.sh" "$r" "riemann $f")
-  echo "$out" | grep -E '^(PASS|FAIL)'
-  echo "$out" | grep -q '^FAIL' && FAILED=1
-  d=$(echo "$out" | sed -n 's/^run folder: //p')
+# the note: line of the conservative formulation, once in a conservative
+# run and never in a non-conservative one (the short decks of the family;
+# byte identity of W8, W9, W13 and W6/riemann_conservative_variant is
+# checked by tests/test_*_sphysics_ref.sh)
+for dn in s16_riemann_nonconservative_tvd_symplectic_wendland_double:0 \
+          s15_riemann_conservative_tvd_pc_cubic:1 \
+          s19_floating_bodies_riemann_conservative_symplectic:1; do
+  n0=${dn%%:*}; nn=${dn#*:}; d=$w/notes_$n0
+  if ! "$REPO/tests/tools/run_case.sh" "$REPO/inputs/short/$n0.txt" "$d" > /dev/null 2>&1; then
+    fail "riemann $n0: the run failed"; continue
+  fi
   n=$(grep -cE "$NOTE" "$d/solve.log")
-  [ "$n" = "$nn" ] && pass "riemann $f: $n note: line(s) of the conservative formulation" ||
-    fail "riemann $f: $n note: lines of the conservative formulation, expected $nn"
+  [ "$n" = "$nn" ] && pass "riemann $n0: $n note: line(s) of the conservative formulation" ||
+    fail "riemann $n0: $n note: lines of the conservative formulation, expected $nn"
   rm -rf "$d"
 done
 
