@@ -40,15 +40,18 @@ deps:
 # global symbols get the suffix _xz8 (sub_2d_ -> sub_2d_xz8_, msph_solve ->
 # msph_solve_xz8), and the program picks one at run time from the run
 # folder's precision_kind.2D (link-time optimisation sections, which would
-# keep the old names, are dropped).  $(call xz8_merge,OBJECTS,TARGET)
-define xz8_merge
+# keep the old names, are dropped).  The fast mode's two builds are merged
+# the same way with the suffixes _fast4 and _fast8.
+# $(call xz_merge,OBJECTS,TARGET,SUFFIX); xz8_merge: SUFFIX xz8
+define xz_merge
 	@mkdir -p $(dir $(2))
 	$(LD) -r -o $(2).tmp $(1)
 	$(OBJCOPY) -R '.gnu.lto_*' $(2).tmp
-	nm -g --defined-only $(2).tmp | awk 'NF==3 {s=$$3; if (s ~ /_$$/) print s, substr(s,1,length(s)-1) "_xz8_"; else print s, s "_xz8"}' > $(2).syms
+	nm -g --defined-only $(2).tmp | awk -v x=$(3) 'NF==3 {s=$$3; if (s ~ /_$$/) print s, substr(s,1,length(s)-1) "_" x "_"; else print s, s "_" x}' > $(2).syms
 	$(OBJCOPY) --redefine-syms=$(2).syms $(2).tmp $(2)
 	rm -f $(2).tmp
 endef
+xz8_merge = $(call xz_merge,$(1),$(2),xz8)
 
 # ---------------------------------------------------------------- legacy_f
 LF_SRC   := $(wildcard legacy_f/*.f)
@@ -141,7 +144,7 @@ LTOFLAGS := -flto=auto -ffat-lto-objects
 define xz_rules
 $(BUILD)/src_c/xz$(1)/%.o: src_c/%.c | $(DEPS)
 	@mkdir -p $$(@D)
-	$(CC) $(CFLAGS) $(LTOFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(PORT_INC) -c $$< -o $$@
+	$(CC) $$(CFLAGS) $(LTOFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(PORT_INC) -c $$< -o $$@
 $(BUILD)/src_c/state/xz$(1)/%.o: src_c/state/%.c | $(DEPS)
 	@mkdir -p $$(@D)
 	$(CC) $(CFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(STATE_INC) -c $$< -o $$@
@@ -158,6 +161,11 @@ endef
 $(eval $(call xz_rules,4))
 $(eval $(call xz_rules,8))
 
+# the threads of the pair visits (cell_pairs_threads_2d.c) are OpenMP; the
+# relocatable links below (-r) must not get -fopenmp, which would copy
+# libgomp into them
+$(BUILD)/src_c/xz4/cell_pairs_threads_2d.o $(BUILD)/src_c/xz8/cell_pairs_threads_2d.o: CFLAGS += $(OMPFLAGS)
+
 # one kind's solver modules optimised together into one ordinary object
 $(BUILD)/src_c/lto_xz%.o: $(SC_NAMES:%=$(BUILD)/src_c/xz$$*/%.o) $(BUILD)/src_c/state/xz$$*/sph_state.o
 	$(CC) $(CFLAGS) -flto=auto -r -nostdlib -flinker-output=nolto-rel -o $@ $^
@@ -165,9 +173,30 @@ $(BUILD)/src_c/lto_xz%.o: $(SC_NAMES:%=$(BUILD)/src_c/xz$$*/%.o) $(BUILD)/src_c/
 $(BUILD)/src_c/solver_xz8.o: $(BUILD)/src_c/lto_xz8.o
 	$(call xz8_merge,$<,$@)
 
-$(BIN)/msph: $(BUILD)/src_c/msph.o $(BUILD)/src_c/lto_xz4.o $(BUILD)/src_c/solver_xz8.o $(GENC_OBJ) $(COMPAT_OBJ)
+# fast mode (msph solve --fast; docs/performance.md "Fast mode"): the same
+# solver sources compiled a third and fourth time, per XZ kind, with
+# FAST_CFLAGS (config.mk: FMA contraction, vector code for this machine),
+# optimised together and merged with the suffixes _fast4, _fast8.  Not
+# byte-identical: judged against the rounding envelope (tests/test_fast_mode.sh).
+define fast_rules
+$(BUILD)/src_c/fast$(1)/%.o: src_c/%.c | $(DEPS)
+	@mkdir -p $$(@D)
+	$(CC) $(FAST_CFLAGS) $(OMPFLAGS) -flto=auto $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(PORT_INC) -c $$< -o $$@
+$(BUILD)/src_c/fast$(1)/state/%.o: src_c/state/%.c | $(DEPS)
+	@mkdir -p $$(@D)
+	$(CC) $(FAST_CFLAGS) -flto=auto $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(STATE_INC) -c $$< -o $$@
+$(BUILD)/src_c/lto_fast$(1).o: $(SC_NAMES:%=$(BUILD)/src_c/fast$(1)/%.o) $(BUILD)/src_c/fast$(1)/state/sph_state.o
+	$(CC) $(FAST_CFLAGS) -flto=auto -r -nostdlib -flinker-output=nolto-rel -o $$@ $$^
+$(BUILD)/src_c/solver_fast$(1).o: $(BUILD)/src_c/lto_fast$(1).o
+	$$(call xz_merge,$$<,$$@,fast$(1))
+endef
+$(eval $(call fast_rules,4))
+$(eval $(call fast_rules,8))
+
+$(BIN)/msph: $(BUILD)/src_c/msph.o $(BUILD)/src_c/lto_xz4.o $(BUILD)/src_c/solver_xz8.o \
+             $(BUILD)/src_c/solver_fast4.o $(BUILD)/src_c/solver_fast8.o $(GENC_OBJ) $(COMPAT_OBJ)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) -o $@ $^ -lm
+	$(CC) $(CFLAGS) $(OMPFLAGS) -o $@ $^ -lm
 
 # ---------------------------------------------------------------- hybrid
 # A module is a legacy_f routine with a C twin of the same name in lower
@@ -193,6 +222,7 @@ BIND_GEN_C  := $(patsubst %,$(BUILD)/compat/bind/gen/%.c,$(filter-out $(BIND_MAN
 bind_obj     = $(foreach m,$(MODULES),$(BUILD)/compat/bind/$(if $(filter $(m),$(BIND_MANUAL)),manual,gen)/xz$(1)/$(m).o)
 hy_fortran  = $(foreach p,$(LF_PAIRS),$(if $(filter $(lastword $(subst :, ,$(p))),$(PORTED)),,$(BUILD)/legacy_f/xz$(1)/$(firstword $(subst :, ,$(p))).o))
 hy_obj      = $(call hy_fortran,$(1)) $(PORTED:%=$(BUILD)/src_c/xz$(1)/%.o) \
+              $(if $(filter cell_pairs_2d,$(PORTED)),$(BUILD)/src_c/xz$(1)/cell_pairs_threads_2d.o) \
               $(call bind_obj,$(1)) \
               $(BUILD)/compat/bind/xz$(1)/common_state.o $(BUILD)/src_c/state/xz$(1)/sph_state.o
 
@@ -230,7 +260,7 @@ ifneq ($(BAD_PORTED),)
 endif
 	$(call xz8_merge,$(call hy_obj,8),$(HY_DIR)/xz8.o)
 	@mkdir -p $(BIN)
-	$(FC) -fno-lto -o $(BIN)/$(HYBRID_NAME) $(BUILD)/legacy_f/launcher.o $(call hy_obj,4) $(HY_DIR)/xz8.o $(COMPAT_OBJ) -lm
+	$(FC) -fno-lto $(OMPFLAGS) -o $(BIN)/$(HYBRID_NAME) $(BUILD)/legacy_f/launcher.o $(call hy_obj,4) $(HY_DIR)/xz8.o $(COMPAT_OBJ) -lm
 	@echo "built $(BIN)/$(HYBRID_NAME) with C modules: $(if $(PORTED),$(PORTED),none)"
 
 # ---------------------------------------------------------------- compare

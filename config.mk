@@ -14,6 +14,13 @@ CDEPFLAGS  = -MMD -MP
 # the solver modules carry link-time optimisation information as well as
 # ordinary code (fat LTO objects): see "C port" in the Makefile
 LTOFLAGS  := -flto=auto -ffat-lto-objects
+# OpenMP: the threads of the pair visits (msph --threads, --fast)
+OMPFLAGS  := -fopenmp
+# fast mode (msph solve --fast): FMA contraction and vector code for the
+# machine that builds it; no -ffast-math (the solver's checks of non-finite
+# values must keep working).  Never used for the exact build.
+FAST_CFLAGS := -std=c11 -O3 -g -Wall -Wextra -march=native -ffp-contract=fast \
+               -fno-math-errno -fno-trapping-math
 # the unit tests (tests/unit/unit.mk): warnings are errors there
 UNIT_CFLAGS = $(CFLAGS) -Werror
 OBJCOPY   := objcopy

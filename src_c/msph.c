@@ -27,7 +27,13 @@ static void usage(FILE *f)
             "SPHYSICS_2D)\n"
             "       msph run DECK [-o DIR]   both, in DIR (default "
             "out/<deck name>)\n"
-            "options: --quiet (no progress line), --help, --version\n");
+            "options: --quiet (no progress line), --help, --version\n"
+            "solve and run: --threads N   N threads, the same bytes as one "
+            "(default 1)\n"
+            "               --fast        fast mode: FMA and vector code, "
+            "not byte-identical\n"
+            "                             (judged against the rounding "
+            "envelope: docs/performance.md)\n");
 }
 
 static int report(const msph_error *e)
@@ -60,15 +66,38 @@ static int folder_xz_kind(int *kind, msph_error *e)
     return st;
 }
 
-static int solve_here(int quiet, msph_error *e)
+/* what the command line asks of a solver run */
+struct run_options {
+    int quiet;   /* no progress line, no summary */
+    int threads; /* --threads N */
+    int fast;    /* --fast */
+};
+
+/* the solver build of the run: XZ kind x exact or fast (Makefile) */
+static int solve_here(const struct run_options *ro, msph_error *e)
 {
     int kind;
     int st = folder_xz_kind(&kind, e);
     if (st != MSPH_OK)
         return st;
-    struct msph_solve_options opt = {.progress = !quiet && isatty(2),
-                                     .summary = !quiet};
+    struct msph_solve_options opt = {.progress = !ro->quiet && isatty(2),
+                                     .summary = !ro->quiet,
+                                     .threads = ro->threads};
+    if (ro->fast)
+        return kind == 8 ? msph_solve_fast8(&opt, e)
+                         : msph_solve_fast4(&opt, e);
     return kind == 8 ? msph_solve_xz8(&opt, e) : msph_solve(&opt, e);
+}
+
+/* --threads N: an integer 1..SOLVE_THREADS_MAX */
+static int parse_threads(const char *text, int *n)
+{
+    char *end;
+    long v = strtol(text, &end, 10);
+    if (end == text || *end != '\0' || v < 1 || v > SOLVE_THREADS_MAX)
+        return 0;
+    *n = (int)v;
+    return 1;
 }
 
 /* mkdir -p: PATH and its missing parents; an error names the first
@@ -185,8 +214,8 @@ static int copy_run_inputs(const char *absdeck, msph_error *e)
 }
 
 /* msph run DECK [-o FOLDER]: gen and solve in FOLDER (default out/<deck>) */
-static int run_deck(const char *deck, const char *folder, int quiet,
-                    msph_error *e)
+static int run_deck(const char *deck, const char *folder,
+                    const struct run_options *ro, msph_error *e)
 {
     char def[4096], absdeck[4096];
     if (folder == NULL) {
@@ -204,7 +233,8 @@ static int run_deck(const char *deck, const char *folder, int quiet,
     int st = make_folder(folder, e);
     if (st != MSPH_OK)
         return st;
-    if (msph_gen_run(absdeck, folder, quiet ? NULL : stdout, e) != MSPH_OK) {
+    if (msph_gen_run(absdeck, folder, ro->quiet ? NULL : stdout, e) !=
+        MSPH_OK) {
         snprintf(e->file, sizeof e->file, "%s", deck);
         return e->status;
     }
@@ -213,8 +243,8 @@ static int run_deck(const char *deck, const char *folder, int quiet,
                               "cannot enter the folder: %s", strerror(errno));
     if (copy_run_inputs(absdeck, e) != MSPH_OK)
         return e->status;
-    st = solve_here(quiet, e);
-    if (st == MSPH_OK && !quiet)
+    st = solve_here(ro, e);
+    if (st == MSPH_OK && !ro->quiet)
         printf("msph: outputs of %s are in %s\n", deck, folder);
     return st;
 }
@@ -235,10 +265,24 @@ int main(int argc, char **argv)
     }
     msph_error e = {0};
     const char *cmd = argv[1], *deck = NULL, *folder = NULL;
-    int quiet = 0;
+    struct run_options ro = {.threads = 1};
+    int solver_opts = 0;
     for (int k = 2; k < argc; k++) {
         if (strcmp(argv[k], "--quiet") == 0 || strcmp(argv[k], "-q") == 0) {
-            quiet = 1;
+            ro.quiet = 1;
+        } else if (strcmp(argv[k], "--fast") == 0) {
+            ro.fast = 1;
+            solver_opts = 1;
+        } else if (strcmp(argv[k], "--threads") == 0) {
+            if (k + 1 >= argc || !parse_threads(argv[k + 1], &ro.threads)) {
+                fprintf(stderr,
+                        "msph: --threads: give a number of threads from 1 "
+                        "to %d\n",
+                        SOLVE_THREADS_MAX);
+                return 2;
+            }
+            k++;
+            solver_opts = 1;
         } else if (strcmp(argv[k], "-o") == 0 && k + 1 < argc) {
             folder = argv[++k];
         } else if (argv[k][0] != '-' && deck == NULL) {
@@ -249,12 +293,13 @@ int main(int argc, char **argv)
         }
     }
     int st;
-    if (strcmp(cmd, "gen") == 0 && deck != NULL && folder == NULL) {
-        st = msph_gen_run(deck, ".", quiet ? NULL : stdout, &e);
+    if (strcmp(cmd, "gen") == 0 && deck != NULL && folder == NULL &&
+        !solver_opts) {
+        st = msph_gen_run(deck, ".", ro.quiet ? NULL : stdout, &e);
     } else if (strcmp(cmd, "solve") == 0 && deck == NULL && folder == NULL) {
-        st = solve_here(quiet, &e);
+        st = solve_here(&ro, &e);
     } else if (strcmp(cmd, "run") == 0 && deck != NULL) {
-        st = run_deck(deck, folder, quiet, &e);
+        st = run_deck(deck, folder, &ro, &e);
     } else {
         usage(stderr);
         return 2;

@@ -40,6 +40,8 @@ struct sph_state {
     int nct_cap;    /* cell arrays hold cells 0..nct_cap */
     int nplink;     /* a cell list holds at most nplink particles of a kind */
     int dynamic;    /* 1: storage grows (msph); 0: legacy COMMON capacities */
+    int threads;    /* msph --threads: threads of the pair visits (0, 1: serial;
+                       src_c/cell_pairs_threads_2d.h) */
     msph_error err; /* the error of the last failing call */
     struct sph_scalars *own; /* msph: storage of the scalar blocks */
 };
