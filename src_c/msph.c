@@ -82,7 +82,8 @@ static int solve_here(const struct run_options *ro, msph_error *e)
         return st;
     struct msph_solve_options opt = {.progress = !ro->quiet && isatty(2),
                                      .summary = !ro->quiet,
-                                     .threads = ro->threads};
+                                     .threads = ro->threads,
+                                     .fast = ro->fast};
     if (ro->fast)
         return kind == 8 ? msph_solve_fast8(&opt, e)
                          : msph_solve_fast4(&opt, e);

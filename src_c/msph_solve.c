@@ -52,6 +52,7 @@ int msph_solve(const struct msph_solve_options *opt, msph_error *e)
     struct sph_state s;
     int st = sph_state_init(&s);
     s.threads = opt->threads;
+    s.fast = opt->fast;
     if (st == MSPH_OK) {
         struct progress pg = {.last = -1};
         clock_gettime(CLOCK_MONOTONIC, &pg.start);

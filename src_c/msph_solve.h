@@ -15,6 +15,7 @@ struct msph_solve_options {
     int progress; /* 1: one progress line on stderr */
     int summary;  /* 1: one summary line on stdout at the end */
     int threads;  /* threads of the pair visits (0, 1: serial) */
+    int fast;     /* 1: the fast mode (msph_solve_fast4, msph_solve_fast8) */
 };
 
 /* runs the solver in the current folder; MSPH_OK or an error with *e */
