@@ -9,7 +9,8 @@
 #   make list-modules    every legacy_f routine's C twin (modules, header twins, others)
 #   make bindings        write the generated Fortran bindings (build/compat/bind/gen/)
 #   make hybrid PORTED="a b"   legacy_f with those modules from src_c
-#   make bench           legacy_f against msph on the default dam break
+#   make bench           the speed table: legacy_f and msph (exact, threads, fast) on
+#                        inputs/bench (SIZES="5k 80k 1250k", RUNS=3; docs/performance.md)
 #   make test-sanitize   the C tests under AddressSanitizer + UBSan
 #   make test-long       the long checks: the full Case1 through legacy_f and msph
 #   make validate        the Micro-SPH validation cases -> build/validation/summary.tsv
@@ -259,8 +260,14 @@ test: all unit-tests
 reference: all
 	@tests/tools/make_reference.sh
 
-bench: all
-	@tests/tools/bench.sh
+# the pair counter of make bench (tests/tools/count_pairs.c; bench.sh
+# compiles it itself when it is missing)
+$(BUILD)/tools/count_pairs: tests/tools/count_pairs.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) -o $@ $< -lm
+
+bench: all $(BUILD)/tools/count_pairs
+	@$(if $(SIZES),SIZES="$(SIZES)") $(if $(RUNS),RUNS="$(RUNS)") tests/tools/bench.sh
 
 test-sanitize: $(DEPS)
 	@tests/tools/sanitize.sh
