@@ -22,6 +22,7 @@ set -u
 . "$(dirname "$0")/common.sh"
 . "$(dirname "$0")/count_pairs_build.sh"
 sizes=${SIZES:-5k 80k 1250k}
+decks=${BENCH_DECKS:-$REPO/inputs/bench}   # another folder of bench_*.txt (tests of this script)
 runs=${RUNS:-3}
 case $runs in ''|*[!0-9]*|0) echo "bench: RUNS=$runs: a positive whole number, please" >&2; exit 1 ;; esac
 die() { echo "bench: $*" >&2; exit 1; }
@@ -94,8 +95,8 @@ rows=()      # the table rows, printed at the end
 notes=()     # the checks, per size
 bad=0
 for s in $sizes; do
-  deck=$REPO/inputs/bench/bench_$s.txt
-  [ -f "$deck" ] || die "no deck $deck (SIZES: names of inputs/bench/bench_*.txt)"
+  deck=$decks/bench_$s.txt
+  [ -f "$deck" ] || die "no deck $deck (SIZES: the names of $decks/bench_*.txt)"
   mkdir -p "$w/$s/gen"
   # legacy_f's generator where it can, msph gen beyond its limits
   if (cd "$w/$s/gen" && "$BIN/SPHYSICSgen_2D" < "$deck" > gen.log 2>&1); then gen=SPHYSICSgen_2D
@@ -172,11 +173,11 @@ for s in $sizes; do
   if [ "${avail[fast_t1]}" = 1 ]; then
     if [ -n "$fastnd" ]; then notes+=("bench_$s.txt: msph fast -t 1 NOT deterministic: $fastnd"); bad=1
     else
-      f=$(same_files "$w/$s/$ref.1" "$w/$s/fast_t1.1")
-      notes+=("bench_$s.txt: msph fast -t 1 deterministic (same bytes in every run); against the exact outputs: ${f:+differs (first: $f)}${f:-identical}")
+      f=$(same_files "$w/$s/$ref.1" "$w/$s/fast_t1.1"); [ -n "$f" ] && f="differ (first: $f)" || f=identical
+      notes+=("bench_$s.txt: msph fast -t 1 deterministic (the same bytes in every run); its outputs against the exact ones: $f")
       if [ "${avail[fast_t2]}" = 1 ]; then
-        f=$(same_files "$w/$s/fast_t1.1" "$w/$s/fast_t2.1")
-        notes+=("bench_$s.txt: msph fast -t 2 against fast -t 1: ${f:+differs (first: $f)}${f:-identical}")
+        f=$(same_files "$w/$s/fast_t1.1" "$w/$s/fast_t2.1"); [ -n "$f" ] && f="differ (first: $f)" || f=identical
+        notes+=("bench_$s.txt: msph fast -t 2 outputs against fast -t 1: $f")
       fi
     fi
   fi
@@ -190,15 +191,15 @@ for s in $sizes; do
     if [ $p = legacy_f ] && [ $legacy_ok = 0 ]; then rows+=("$(printf '%-6s|%8s|%6s| %-16s| %s' "$s" "$np" "" "${label[$p]}" "cannot run (npar limit $npar)")"); continue; fi
     mw=$(median ${W[$p]}); mu=$(median ${U[$p]}); st=${S[$p]}
     rl="-"; rlu="-"; re="-"
-    if [ -n "$differ" ]; then rl="outputs differ: no ratio"; rlu=""; re=""
-    else
-      [ -n "$lw" ] && rl=$(awk -v a="$lw" -v b="$mw" 'BEGIN {printf "%.3f", a / b}') && rlu=$(awk -v a="$lu" -v b="$mu" 'BEGIN {printf "%.3f", a / b}')
-      [ -n "$ew" ] && re=$(awk -v a="$ew" -v b="$mw" 'BEGIN {printf "%.3f", a / b}')
-    fi
+    [ -n "$lw" ] && rl=$(awk -v a="$lw" -v b="$mw" 'BEGIN {printf "%.3f", a / b}') && rlu=$(awk -v a="$lu" -v b="$mu" 'BEGIN {printf "%.3f", a / b}')
+    [ -n "$ew" ] && re=$(awk -v a="$ew" -v b="$mw" 'BEGIN {printf "%.3f", a / b}')
+    rat=$(printf '%-6s| %-6s| %s' "$rl" "$rlu" "$re")
+    [ -n "$differ" ] && rat="outputs differ: no ratio"
+    [ -n "$fastnd" ] && [[ $p == fast_* ]] && rat="not deterministic: no ratio"
     rows+=("$(awk -v s="$s" -v n="$np" -v st="$st" -v l="${label[$p]}" -v mw="$mw" -v mu="$mu" -v ppe="$ppe" -v ev="$evals" \
-                  -v rl="$rl" -v rlu="$rlu" -v re="$re" 'BEGIN {
-      printf "%-6s|%8d|%6d| %-16s|%8.2f |%8.2f |%8.3f |%8.3f |%8.1f | %-6s| %-6s| %s",
-             s, n, st, l, mw, mu, 1e6 * mw / (n * st), 1e6 * mu / (n * st), ppe * ev * st / mw / 1e6, rl, rlu, re}')")
+                  -v rat="$rat" 'BEGIN {
+      printf "%-6s|%8d|%6d| %-16s|%8.2f |%8.2f |%8.3f |%8.3f |%8.1f | %s",
+             s, n, st, l, mw, mu, 1e6 * mw / (n * st), 1e6 * mu / (n * st), ppe * ev * st / mw / 1e6, rat}')")
   done
   unset W U S
 done
