@@ -198,19 +198,19 @@ for s in $sizes; do
     [ -n "$fastnd" ] && [[ $p == fast_* ]] && rat="not deterministic: no ratio"
     rows+=("$(awk -v s="$s" -v n="$np" -v st="$st" -v l="${label[$p]}" -v mw="$mw" -v mu="$mu" -v ppe="$ppe" -v ev="$evals" \
                   -v rat="$rat" 'BEGIN {
-      printf "%-6s|%8d|%6d| %-16s|%8.2f |%8.2f |%8.3f |%8.3f |%8.1f | %s",
-             s, n, st, l, mw, mu, 1e6 * mw / (n * st), 1e6 * mu / (n * st), ppe * ev * st / mw / 1e6, rat}')")
+      printf "%-6s|%8d|%6d| %-16s|%8.2f |%8.2f |%8.3f |%8.3f |%8.1f |%8.1f | %s",
+             s, n, st, l, mw, mu, 1e6 * mw / (n * st), 1e6 * mu / (n * st), ppe * ev * st / mw / 1e6, ppe * ev * st / mu / 1e6, rat}')")
   done
   unset W U S
 done
 
 echo
-echo "size  |particles| steps| program         | wall s  | user s  |us/p-step|us/p-step| M pair  | ratio vs legacy_f | ratio vs"
-echo "      |         |      |                 | median  | median  |  (wall) |  (user) | eval/s  | wall  | user  | exact (wall)"
+echo "size  |particles| steps| program         | wall s  | user s  |us/p-step|us/p-step| M pair eval/s     | ratio vs legacy_f | ratio vs"
+echo "      |         |      |                 | median  | median  |  (wall) |  (user) |  (wall) |  (user) | wall  | user  | exact (wall)"
 printf '%s\n' "${rows[@]}"
 echo
 printf '%s\n' "${notes[@]}"
 echo "medians of $runs alternating rounds; ratios: the other program's median / this one's (> 1: this one is faster);"
-echo "M pair eval/s: the estimated pair evaluations of the run (pairs per force evaluation x force evaluations per step x steps) / median wall time"
+echo "M pair eval/s: the estimated pair evaluations of the run (pairs per force evaluation x force evaluations per step x steps) / median wall or user time"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load average before $load_before, after $(cut -d' ' -f1-3 /proc/loadavg)"
 [ $bad = 0 ] || { echo "bench: a check failed (above)" >&2; exit 1; }
