@@ -169,7 +169,11 @@ for s in $sizes; do
   notes+=("bench_$s.txt: pair evaluations (estimate from the configurations, tests/tools/count_pairs.c): $p0 in IPART, $p1 in $last, mean $ppe per force evaluation, $evals force evaluations per step")
   # the checks
   if [ -n "$differ" ]; then notes+=("bench_$s.txt: outputs differ: no ratio ($differ)"); bad=1
-  else notes+=("bench_$s.txt: exact outputs identical ($(for p in legacy_f exact exact_t2; do [[ " ${order[*]} " == *" $p "* ]] && printf '%s, ' "${label[$p]}"; done | sed 's/, $//'), $runs rounds)"); fi
+  else
+    ex=$(for p in legacy_f exact exact_t2; do [[ " ${order[*]} " == *" $p "* ]] && printf '%s, ' "${label[$p]}"; done | sed 's/, $//')
+    if [[ $ex == *,* ]] || [ "$runs" -gt 1 ]; then notes+=("bench_$s.txt: exact outputs identical ($ex, $runs rounds)")
+    else notes+=("bench_$s.txt: one exact run only ($ex): no exact outputs to compare"); fi
+  fi
   if [ "${avail[fast_t1]}" = 1 ]; then
     if [ -n "$fastnd" ]; then notes+=("bench_$s.txt: msph fast -t 1 NOT deterministic: $fastnd"); bad=1
     else
