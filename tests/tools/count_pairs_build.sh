@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # count_pairs_build.sh -- (sourced after common.sh) COUNT_PAIRS: the pair
 # counter of tests/tools/count_pairs.c, compiled into build/tools/ when it
 # is missing or older than its source (the Makefile has the same rule for
