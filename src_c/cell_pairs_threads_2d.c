@@ -22,11 +22,14 @@
  * (sph_step_r visc_dt, a maximum, which does not depend on the order) and
  * an error record; each thread has its own copy of both (a copy of the
  * state with its own step_r block), combined after the pass. */
+#define _POSIX_C_SOURCE 200809L /* nanosleep */
+
 #include "cell_pairs_threads_2d.h"
 
 #include <sched.h>
 #include <stdatomic.h>
 #include <stdlib.h>
+#include <time.h>
 
 #include <omp.h>
 
@@ -35,13 +38,22 @@
 #include "self_2d.h"
 #include "sph_pass.h"
 
-/* waits until row_done >= need: a short spin, then yielding the core (a
- * shared machine may run fewer cores than threads) */
+/* busy checks before a waiting thread yields its core, and as many again
+ * before it sleeps */
+enum { WAIT_SPINS = 200 };
+
+/* waits until row_done >= need: spinning first (the row ahead is usually
+ * a few cells from done), then yielding the core, then sleeping 20 us at a
+ * time, so that a machine with fewer free cores than threads still runs
+ * the thread that is waited for */
 static void wait_row(const atomic_int *row_done, int need)
 {
+    const struct timespec nap = {0, 20000};
     for (int spin = 0;
          atomic_load_explicit(row_done, memory_order_acquire) < need; spin++)
-        if (spin > 256)
+        if (spin >= 2 * WAIT_SPINS)
+            nanosleep(&nap, NULL);
+        else if (spin >= WAIT_SPINS)
             sched_yield();
 }
 
@@ -79,6 +91,8 @@ static void pass_threads(struct sph_state *s, int iwhat, int kind_p1,
             if (*sph_nc(&ts, j1, kind_p1) > 0)
                 self_2d(&ts, iwhat, j1, kind_p1, ini_kind_p2);
         err_t[t] = ts.err;
+        if (t == 0)
+            s->threads_ran = omp_get_num_threads();
     }
     for (int t = 0; t < s->threads; t++) {
         float v = sr_t[t].visc_dt;

@@ -59,9 +59,11 @@ int msph_solve(const struct msph_solve_options *opt, msph_error *e)
         st = sphysics_2d_run(&s, opt->progress ? show_progress : NULL, &pg);
         if (st == MSPH_OK && opt->summary)
             printf("msph: %d steps to t = %.9g s, %d particles (%d boundary), "
-                   "%d PART files, %.1f s\n",
+                   "%d PART files, %.1f s, %s mode, %d thread%s\n",
                    s.si->itime, s.sr->time, s.ii->np, s.ii->nb, s.si->ngrab,
-                   seconds_since(&pg.start));
+                   seconds_since(&pg.start), opt->fast ? "fast" : "exact",
+                   s.threads_ran > 1 ? s.threads_ran : 1,
+                   s.threads_ran > 1 ? "s" : "");
     }
     if (st != MSPH_OK && e != NULL)
         *e = s.err;

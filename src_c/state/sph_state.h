@@ -42,6 +42,7 @@ struct sph_state {
     int dynamic;    /* 1: storage grows (msph); 0: legacy COMMON capacities */
     int threads;    /* msph --threads: threads of the pair visits (0, 1: serial;
                        src_c/cell_pairs_threads_2d.h) */
+    int threads_ran; /* threads of the last threaded pass (what ran) */
     int fast;       /* msph --fast: 1 allows the fast mode's variants, which
                        do not keep the bits (docs/performance.md) */
     msph_error err; /* the error of the last failing call */
