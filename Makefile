@@ -12,7 +12,8 @@
 #   make bench           the speed table: legacy_f and msph (exact, threads, fast) on
 #                        inputs/bench (SIZES="5k 80k 1250k", RUNS=3; docs/performance.md)
 #   make test-sanitize   the C tests under AddressSanitizer + UBSan
-#   make test-long       the long checks: the full Case1 through legacy_f and msph
+#   make test-long       the long checks: the full Case1 through legacy_f and msph,
+#                        the fast mode against the exact one over 1 s of dam break
 #   make validate        the Micro-SPH validation cases -> build/validation/summary.tsv
 #
 SHELL    := /bin/bash
@@ -306,6 +307,7 @@ test-sanitize: $(DEPS)
 # through legacy_f and msph (tests/long/)
 test-long: all
 	@tests/long/sphysics_ref_long.sh
+	@tests/long/fast_dambreak.sh
 
 clean:
 	rm -rf $(BUILD)
