@@ -30,13 +30,16 @@ static void numbered(char *out, int outsz, const char *prefix, int n)
         snprintf(out, (size_t)outsz, "%s****", prefix);
 }
 
+/* the particle lines go out in blocks of this many, one fwrite each */
+#define LINES_PER_WRITE 256
+
 static int write_particles(struct sph_state *s, const char *name)
 {
     atomic_file f;
     if (atomic_open(&f, name, &s->err) != MSPH_OK)
         return s->err.status;
-    FILE *fp = f.fp;
-    char line[7 * 16 + 2];
+    char buf[LINES_PER_WRITE * (7 * 16 + 1)];
+    size_t len = 0;
     /* the 7th column: the integrated mass M of the conservative Riemann
      * formulation (riemann-and-corrections.md 7.9; the legacy's
      * poute_Conservative_2D), else the mass */
@@ -44,11 +47,11 @@ static int write_particles(struct sph_state *s, const char *name)
     for (int i = 1; i <= s->ii->np; i++) {
         double v[7] = {s->xp[i],   s->zp[i], s->up[i], s->wp[i],
                        s->rhop[i], s->p[i],  mass[i]};
-        for (int k = 0; k < 7; k++)
-            fort_e16_8(v[k], line + 16 * k);
-        line[7 * 16] = '\n';
-        line[7 * 16 + 1] = '\0';
-        fputs(line, fp);
+        len += (size_t)fort_e16_8_record(v, 7, buf + len);
+        if (len + 7 * 16 + 1 > sizeof buf || i == s->ii->np) {
+            fwrite(buf, 1, len, f.fp);
+            len = 0;
+        }
     }
     return atomic_close(&f, &s->err);
 }
@@ -56,11 +59,16 @@ static int write_particles(struct sph_state *s, const char *name)
 /* the np vorticity lines */
 static void vorticity_lines(const struct sph_state *s, FILE *fp)
 {
-    char field[17];
+    char buf[LINES_PER_WRITE * (16 + 1)];
+    size_t len = 0;
     for (int i = 1; i <= s->ii->np; i++) {
         float w = i <= s->ii->nb ? 0.0f : s->vort_a[i] - s->vort_b[i];
-        fort_e16_8(w, field);
-        fprintf(fp, "%s\n", field);
+        double d = w;
+        len += (size_t)fort_e16_8_record(&d, 1, buf + len);
+        if (len + 16 + 1 > sizeof buf || i == s->ii->np) {
+            fwrite(buf, 1, len, fp);
+            len = 0;
+        }
     }
 }
 

@@ -11,20 +11,17 @@
 #include "fortran_read.h"
 #include "list_directed.h"
 
-/* a position field, rounded once from the text to the XZ kind */
-static int read_xz(const char *f, xz_t *v)
+/* a position field, rounded once from the text to the XZ kind (single:
+ * the value already read into v4) */
+static void read_xz(const char *f, float v4, xz_t *v)
 {
-    int r;
     if (MSPH_XZ_KIND == 8) {
         double d;
-        r = fort_read_real8(f, 16, 8, &d);
-        *v = (xz_t)d;
+        if (fort_read_real8(f, 16, 8, &d) == 0)
+            *v = (xz_t)d;
     } else {
-        float x;
-        r = fort_read_real4(f, 16, 8, &x);
-        *v = x;
+        *v = v4;
     }
-    return r;
 }
 
 int read_particles_2d(struct sph_state *s, int ifile)
@@ -51,13 +48,21 @@ int read_particles_2d(struct sph_state *s, int ifile)
             break;
         }
         long n = (long)strcspn(text + pos, "\n");
-        char line[7 * 16 + 1];
-        memset(line, ' ', sizeof line);
-        memcpy(line, text + pos, (size_t)(n < 112 ? n : 112));
-        line[112] = '\0';
+        /* the line in place when it has the 112 columns, else a copy
+         * padded with blanks */
+        const char *line = text + pos;
+        char padded[7 * 16 + 1];
+        if (n < 112) {
+            memset(padded, ' ', sizeof padded);
+            memcpy(padded, line, (size_t)n);
+            padded[112] = '\0';
+            line = padded;
+        }
         pos += n + 1;
         float v[7];
         for (int k = 0; k < 7 && st == MSPH_OK; k++) {
+            if (fort_read_real4_quick(line + 16 * k, 16, 8, &v[k]) == 0)
+                continue;
             char field[17], item[32];
             memcpy(field, line + 16 * k, 16);
             field[16] = '\0';
@@ -72,8 +77,8 @@ int read_particles_2d(struct sph_state *s, int ifile)
         }
         if (st != MSPH_OK)
             break;
-        read_xz(line, &s->xp[i]);
-        read_xz(line + 16, &s->zp[i]);
+        read_xz(line, v[0], &s->xp[i]);
+        read_xz(line + 16, v[1], &s->zp[i]);
         s->up[i] = v[2];
         s->wp[i] = v[3];
         s->rhop[i] = v[4];

@@ -1,9 +1,13 @@
 /* fortran_format.c -- gfortran's output layouts (fortran_format.h; spec
  * file-formats.md 1.1, 1.2).  The digits come from the C library's
- * correctly rounded conversion (%e), as in libgfortran. */
+ * correctly rounded conversion (%e), as in libgfortran; E16.8, the layout
+ * of the particle files, has a fast path of its own that gives the same
+ * bytes (proof at e16_digits_fast) and leaves every doubtful value to the
+ * %e reference. */
 #include "fortran_format.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -50,7 +54,7 @@ static int special(double v, char *out, int w)
     return 0;
 }
 
-void fort_e16_8(double v, char out[17])
+void fort_e16_8_ref(double v, char out[17])
 {
     if (special(v, out, 16))
         return;
@@ -71,6 +75,120 @@ void fort_e16_8(double v, char out[17])
             snprintf(body, sizeof body, "%s0.%s%c%03d", sign, dig, es, ae);
     }
     rjust(out, body, 16);
+}
+
+/* -- the fast E16.8 (fort_e16_8); fort_e16_8_ref above is the reference.
+ *
+ * For finite normal a = |v| with decimal exponent E (10^E <= a < 10^(E+1))
+ * the eight digits are N = round(a * 10^(7-E)), 10^7 <= N <= 10^8 (10^8:
+ * "0.10000000" one decade up), rounded to nearest from the exact value.
+ * The fast path computes s' = fl(a * 10^k) or fl(a / 10^-k), k = 7 - e10:
+ * 10^|k| is exact in double for |k| <= 22 (5^22 < 2^53), so s' has one
+ * rounding, |s' - s| <= 2^-53 s < 1.2e-8 for s < 1.0000001e8.  round(s')
+ * can differ from round(s) only if a half-integer lies between s and s',
+ * i.e. within 1.2e-8 of s'.  The fraction f = s' - floor(s') is exact
+ * (s' < 2^27: f is a multiple of ulp(s') below 1), and every s' with
+ * |f - 1/2| < TIE_MARGIN = 2^-20 (about 80 times the error bound) goes to
+ * the reference, as do exact ties (f = 1/2).
+ *
+ * The decade: e10 starts at an estimate from the binary exponent (E or
+ * E - 1) and is accepted when 10^7 - 0.01 <= s' < 10^8.
+ *  - e10 = E - 1: s >= 10^8, so s' >= 10^8 (rounding is monotone and 10^8
+ *    is a double): never accepted, e10 goes up.
+ *  - e10 = E: s in [10^7, 10^8); s' >= 10^8 only when s > 10^8 - 1.2e-8,
+ *    where the right answer is N = 10^8 and e10 = E + 1 gives it (below).
+ *  - e10 = E + 1, s' in [10^7 - 0.01, 10^7]: the true 8-digit scaling is
+ *    10 s >= 10^8 - 0.1 - 1.2e-7 > 10^8 - 1/2, so N = 10^8 at E, i.e.
+ *    "0.10000000" at E + 2: the same text as round(s') = 10^7 at E + 1.
+ *    Below 10^7 - 0.01 e10 goes down to E, where s' < 10^8 - 0.09.
+ * So at most two corrections; a third, |k| > 22, subnormals, NaN and Inf
+ * go to the reference (zero is written directly, as the reference does).
+ * The output exponent E + 1 then lies in [-14, 30]: always two digits. */
+#define TIE_MARGIN (1.0 / 1048576.0)
+
+/* 10^0 .. 10^22, all exact in double */
+static const double pow10_exact[23] = {
+    1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+    1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+/* the 8 digits N (10^7 <= N < 10^8) and the E16.8 exponent of a > 0
+ * finite; 0 = done, 1 = leave it to the reference */
+static int e16_digits_fast(double a, unsigned *digits, int *exp_out)
+{
+    uint64_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    int be = (int)((bits >> 52) & 0x7ff);
+    if (be == 0 || be == 0x7ff)
+        return 1; /* zero, subnormal, Inf, NaN */
+    be -= 1023;   /* 2^be <= a < 2^(be+1) */
+    /* floor(be log10 2) is E or E - 1 */
+    int e10 = (int)floor(be * 0.30102999566398120);
+    for (int tries = 0; tries < 3; tries++) {
+        int k = 7 - e10;
+        if (k > 22 || k < -22)
+            return 1;
+        double s = k >= 0 ? a * pow10_exact[k] : a / pow10_exact[-k];
+        if (s >= 1e8) {
+            e10++;
+            continue;
+        }
+        if (s < 1e7 - 0.01) {
+            e10--;
+            continue;
+        }
+        unsigned n = (unsigned)s; /* floor: s > 0 */
+        double f = s - (double)n;
+        if (fabs(f - 0.5) < TIE_MARGIN)
+            return 1;
+        n += f > 0.5;
+        if (n >= 100000000u) { /* rounds up to the next decade */
+            n = 10000000u;
+            e10++;
+        }
+        *digits = n;
+        *exp_out = e10 + 1;
+        return 0;
+    }
+    return 1;
+}
+
+void fort_e16_8(double v, char out[17])
+{
+    unsigned n;
+    int e;
+    if (v == 0) { /* "  0.00000000E+00", " -0.00000000E+00" */
+        n = 0;
+        e = 0;
+    } else if (e16_digits_fast(fabs(v), &n, &e) != 0) {
+        fort_e16_8_ref(v, out);
+        return;
+    }
+    /* "  0.ddddddddE+xx" / " -0.ddddddddE-xx" */
+    out[0] = ' ';
+    out[1] = signbit(v) ? '-' : ' ';
+    out[2] = '0';
+    out[3] = '.';
+    for (int k = 11; k >= 4; k--) {
+        out[k] = (char)('0' + n % 10u);
+        n /= 10u;
+    }
+    out[12] = 'E';
+    out[13] = e < 0 ? '-' : '+';
+    int ae = e < 0 ? -e : e;
+    out[14] = (char)('0' + ae / 10);
+    out[15] = (char)('0' + ae % 10);
+    out[16] = '\0';
+}
+
+int fort_e16_8_record(const double *v, int n, char *out)
+{
+    char f[17];
+    for (int k = 0; k < n; k++) {
+        fort_e16_8(v[k], f);
+        memcpy(out + 16 * k, f, 16);
+    }
+    out[16 * n] = '\n';
+    return 16 * n + 1;
 }
 
 void fort_es13_7(double v, char out[14])

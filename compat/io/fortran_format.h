@@ -13,6 +13,14 @@
  * exponent).  A REAL*4 value is passed widened (exactly) to double. */
 void fort_e16_8(double v, char out[17]);
 
+/* the same bytes through the C library's %e alone: the slow, obvious
+ * reference of fort_e16_8 (which falls back on it for doubtful values) */
+void fort_e16_8_ref(double v, char out[17]);
+
+/* one record of n E16.8 fields and its newline, no NUL: out needs
+ * 16 n + 1 bytes; returns 16 n + 1 */
+int fort_e16_8_record(const double *v, int n, char *out);
+
 /* ES13.7: "3.0000000E-02" */
 void fort_es13_7(double v, char out[14]);
 

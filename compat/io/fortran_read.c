@@ -1,7 +1,15 @@
-/* fortran_read.c -- formatted real and integer input (fortran_read.h). */
+/* fortran_read.c -- formatted real and integer input (fortran_read.h;
+ * spec file-formats.md 2.2).  The reference path rewrites the field for
+ * strtof/strtod (normalise); a fast path (quick_decimal) reads the plain
+ * fields the legacy writes itself and converts them exactly where that is
+ * provably the correctly rounded result, else it leaves the field to the
+ * reference. */
 #include "fortran_read.h"
 
 #include <ctype.h>
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -69,7 +77,7 @@ static int normalise(const char *field, int w, int d, char *out, int outsz)
     return 0;
 }
 
-int fort_read_real4(const char *field, int w, int d, float *v)
+int fort_read_real4_ref(const char *field, int w, int d, float *v)
 {
     char s[160];
     int r = normalise(field, w, d, s, sizeof s);
@@ -83,7 +91,7 @@ int fort_read_real4(const char *field, int w, int d, float *v)
     return 0;
 }
 
-int fort_read_real8(const char *field, int w, int d, double *v)
+int fort_read_real8_ref(const char *field, int w, int d, double *v)
 {
     char s[160];
     int r = normalise(field, w, d, s, sizeof s);
@@ -95,6 +103,137 @@ int fort_read_real8(const char *field, int w, int d, double *v)
         return 1;
     *v = strtod(s, NULL);
     return 0;
+}
+
+/* -- the fast path.  It takes only fields of the form
+ *   blanks [sign] digits [. digits] [(E|e) [sign] digits | sign digits] blanks
+ * (the field may end early at a NUL or newline, as in normalise) with at
+ * least one mantissa digit, at most 19 significant ones and at most 4
+ * exponent digits; everything else (blanks inside, tabs, D or Q exponents,
+ * a lone sign, junk) goes to the reference, which then accepts or refuses
+ * it exactly as before.  The value is m x 10^q with m the integer of the
+ * mantissa digits. */
+static int quick_decimal(const char *f, int w, int d, uint64_t *m, int *q,
+                         int *neg)
+{
+    int p = 0;
+    while (p < w && f[p] == ' ')
+        p++;
+    *neg = 0;
+    if (p < w && (f[p] == '+' || f[p] == '-'))
+        *neg = f[p++] == '-';
+    uint64_t mant = 0;
+    int nsig = 0, ndig = 0, nfrac = 0, point = 0;
+    for (; p < w; p++) {
+        char c = f[p];
+        if (c >= '0' && c <= '9') {
+            ndig++;
+            nfrac += point;
+            if (mant != 0 || c != '0') {
+                if (++nsig > 19)
+                    return 1;
+                mant = mant * 10u + (uint64_t)(c - '0');
+            }
+        } else if (c == '.' && !point) {
+            point = 1;
+        } else {
+            break;
+        }
+    }
+    if (ndig == 0)
+        return 1;
+    int ex = 0;
+    if (p < w && (f[p] == 'E' || f[p] == 'e' || f[p] == '+' || f[p] == '-')) {
+        if (f[p] == 'E' || f[p] == 'e')
+            p++;
+        int eneg = 0;
+        if (p < w && (f[p] == '+' || f[p] == '-'))
+            eneg = f[p++] == '-';
+        int nex = 0;
+        for (; p < w && f[p] >= '0' && f[p] <= '9'; p++) {
+            if (++nex > 4)
+                return 1;
+            ex = ex * 10 + (f[p] - '0');
+        }
+        if (nex == 0)
+            return 1;
+        if (eneg)
+            ex = -ex;
+    }
+    for (; p < w && f[p] != '\0' && f[p] != '\n'; p++)
+        if (f[p] != ' ')
+            return 1;
+    *m = mant;
+    *q = ex - nfrac - (point ? 0 : d);
+    return 0;
+}
+
+/* 10^0 .. 10^22, exact in double */
+static const double pow10_exact[23] = {
+    1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+    1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+/* m x 10^q correctly rounded to double when m <= 2^53 and |q| <= 22: m and
+ * 10^|q| are exact doubles, so the one product or quotient is the
+ * correctly rounded value (Clinger's fast path); 0 = done, 1 = not */
+static int quick_double(const char *field, int w, int d, double *v)
+{
+    uint64_t m;
+    int q, neg;
+    if (quick_decimal(field, w, d, &m, &q, &neg) != 0)
+        return 1;
+    double x;
+    if (m == 0)
+        x = 0.0;
+    else if (m > (UINT64_C(1) << 53) || q > 22 || q < -22)
+        return 1;
+    else
+        x = q >= 0 ? (double)m * pow10_exact[q] : (double)m / pow10_exact[-q];
+    *v = neg ? -x : x;
+    return 0;
+}
+
+int fort_read_real8_quick(const char *field, int w, int d, double *v)
+{
+    return quick_double(field, w, d, v);
+}
+
+/* the float: the correctly rounded double x rounded again to float is the
+ * correctly rounded float of the decimal unless x lies exactly halfway
+ * between two floats (then the decimal may be on either side of x); such x,
+ * and x outside the normal float range, go to strtof */
+int fort_read_real4_quick(const char *field, int w, int d, float *v)
+{
+    double x;
+    if (quick_double(field, w, d, &x) != 0)
+        return 1;
+    double a = fabs(x);
+    if (a != 0.0) {
+        if (a < FLT_MIN || a > FLT_MAX)
+            return 1;
+        uint64_t bits;
+        memcpy(&bits, &x, sizeof bits);
+        /* float keeps 23 of the double's 52 fraction bits: halfway means
+         * the 29 dropped bits are exactly 1000...0 */
+        if ((bits & ((UINT64_C(1) << 29) - 1)) == (UINT64_C(1) << 28))
+            return 1;
+    }
+    *v = (float)x;
+    return 0;
+}
+
+int fort_read_real4(const char *field, int w, int d, float *v)
+{
+    if (fort_read_real4_quick(field, w, d, v) == 0)
+        return 0;
+    return fort_read_real4_ref(field, w, d, v);
+}
+
+int fort_read_real8(const char *field, int w, int d, double *v)
+{
+    if (fort_read_real8_quick(field, w, d, v) == 0)
+        return 0;
+    return fort_read_real8_ref(field, w, d, v);
 }
 
 int fort_read_int(const char *field, int w, long *v)

@@ -12,6 +12,18 @@
 int fort_read_real4(const char *field, int w, int d, float *v);
 int fort_read_real8(const char *field, int w, int d, double *v);
 
+/* the same through normalise + strtof/strtod alone: the slow, obvious
+ * reference (fort_read_real4/8 use it for every field the fast path does
+ * not take) */
+int fort_read_real4_ref(const char *field, int w, int d, float *v);
+int fort_read_real8_ref(const char *field, int w, int d, double *v);
+
+/* the fast path alone: 0 = converted (the value fort_read_real4/8 give),
+ * 1 = not taken (blank, unusual or doubtful fields; use fort_read_real4/8,
+ * which decide).  Never converts a blank field and never gives a NaN. */
+int fort_read_real4_quick(const char *field, int w, int d, float *v);
+int fort_read_real8_quick(const char *field, int w, int d, double *v);
+
 /* an Iw field: blanks ignored, all blank = 0; 0 = converted, 1 = not */
 int fort_read_int(const char *field, int w, long *v);
 

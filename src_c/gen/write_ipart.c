@@ -14,18 +14,17 @@ int write_ipart(struct gen_state *g)
     char *buf = malloc(1 << 20);
     if (buf != NULL)
         setvbuf(f, buf, _IOFBF, 1 << 20);
-    char line[7 * 16 + 2];
+    /* the lines go out in blocks, one fwrite each */
+    char lines[256 * (7 * 16 + 1)];
+    size_t len = 0;
     for (int i = 1; i <= g->np; i++) {
-        fort_e16_8(g->xp[i], line);
-        fort_e16_8(g->zp[i], line + 16);
-        fort_e16_8(g->up[i], line + 32);
-        fort_e16_8(g->wp[i], line + 48);
-        fort_e16_8(g->rhop[i], line + 64);
-        fort_e16_8(g->pp[i], line + 80);
-        fort_e16_8(g->pm[i], line + 96);
-        line[112] = '\n';
-        line[113] = '\0';
-        fputs(line, f);
+        double v[7] = {g->xp[i],   g->zp[i], g->up[i], g->wp[i],
+                       g->rhop[i], g->pp[i], g->pm[i]};
+        len += (size_t)fort_e16_8_record(v, 7, lines + len);
+        if (len + 7 * 16 + 1 > sizeof lines || i == g->np) {
+            fwrite(lines, 1, len, f);
+            len = 0;
+        }
     }
     int rc = close_out(g, "IPART", f);
     free(buf);
