@@ -122,7 +122,9 @@ static int e16_digits_fast(double a, unsigned *digits, int *exp_out)
         return 1; /* zero, subnormal, Inf, NaN */
     be -= 1023;   /* 2^be <= a < 2^(be+1) */
     /* floor(be log10 2) is E or E - 1 */
-    int e10 = (int)floor(be * 0.30102999566398120);
+    double t = be * 0.30102999566398120;
+    int e10 = (int)t; /* truncated; floor below */
+    e10 -= e10 > t;
     for (int tries = 0; tries < 3; tries++) {
         int k = 7 - e10;
         if (k > 22 || k < -22)

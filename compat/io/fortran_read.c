@@ -113,9 +113,44 @@ int fort_read_real8_ref(const char *field, int w, int d, double *v)
  * a lone sign, junk) goes to the reference, which then accepts or refuses
  * it exactly as before.  The value is m x 10^q with m the integer of the
  * mantissa digits. */
+/* the canonical E16.8 text that gfortran and fort_e16_8 write,
+ * "  0.ddddddddE+xx" or " -0.ddddddddE-xx", read at fixed columns (the
+ * common case of quick_decimal, with the same result); 0 = read, 1 = not
+ * this layout */
+static int e16_8_layout(const char *f, uint64_t *m, int *q, int *neg)
+{
+    /* the columns in order, so that a field ending early (a NUL) is left
+     * at its end */
+    if (f[0] != ' ' || (f[1] != ' ' && f[1] != '-') || f[2] != '0' ||
+        f[3] != '.')
+        return 1;
+    uint32_t mant = 0;
+    for (int k = 4; k < 12; k++) {
+        unsigned c = (unsigned)(f[k] - '0');
+        if (c > 9)
+            return 1;
+        mant = mant * 10u + c;
+    }
+    if (f[12] != 'E' || (f[13] != '+' && f[13] != '-'))
+        return 1;
+    unsigned e1 = (unsigned)(f[14] - '0');
+    if (e1 > 9)
+        return 1;
+    unsigned e0 = (unsigned)(f[15] - '0');
+    if (e0 > 9)
+        return 1;
+    int ex = (int)(e1 * 10u + e0);
+    *m = mant;
+    *q = (f[13] == '-' ? -ex : ex) - 8;
+    *neg = f[1] == '-';
+    return 0;
+}
+
 static int quick_decimal(const char *f, int w, int d, uint64_t *m, int *q,
                          int *neg)
 {
+    if (w == 16 && e16_8_layout(f, m, q, neg) == 0)
+        return 0;
     int p = 0;
     while (p < w && f[p] == ' ')
         p++;

@@ -284,6 +284,11 @@ static void reader_tests(void)
     nul[6] = '9';
     nul[5] = '\0';
     r_check(nul, 16);
+    for (int k = 2; k < 16; k++) { /* the E16.8 layout cut short by a NUL */
+        char cut[17] = " -0.12345678E+05";
+        cut[k] = '\0';
+        r_check(cut, 16);
+    }
     r_report("E16.8 input fast = reference: unusual fields");
 }
 

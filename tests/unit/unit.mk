@@ -4,15 +4,16 @@
 # config.mk (UNIT_CFLAGS: warnings are errors), dependency tracking as
 # for the programs.  The scripts tests/test_c_units.sh,
 # tests/test_c_fortran_format_more.sh, tests/test_c_deck_reader.sh,
-# tests/test_c_fast_io.sh and
+# tests/test_c_fast_io.sh, tests/test_fast_io_gfortran.sh and
 # tests/test_state_table.sh only run what is built here (build/tests/).
 UT      := $(BUILD)/tests
 UT_KIND := $(foreach k,4 8,$(UT)/xz$(k)/test_kernels_eos $(UT)/xz$(k)/test_allpairs \
              $(UT)/xz$(k)/test_msph_allpairs $(UT)/xz$(k)/test_pair_symmetry $(UT)/xz$(k)/common_layout \
              $(UT)/xz$(k)/state_table)
 UT_IO   := $(UT)/fortran_format_test $(UT)/fortran_read_test $(UT)/fortran_format_more_test \
-           $(UT)/deck_c $(UT)/fast_io_test
+           $(UT)/deck_c $(UT)/fast_io_test $(UT)/fast_io_gf
 UT_REF  := $(UT)/ref/fortran_format_ref $(UT)/ref/fortran_read_ref $(UT)/ref/fortran_format_more_ref \
+           $(UT)/ref/fast_io_gf_ref \
            $(UT)/ref/deck_native $(UT)/ref/tok_native $(UT)/ref/deck_mine
 UNIT_PROGS := $(UT_KIND) $(UT_IO) $(UT_REF)
 
@@ -34,7 +35,7 @@ $(UT)/fortran_format_test $(UT)/fortran_format_more_test: $(UT)/$$(@F).o $(BUILD
 	$(CC) $(UNIT_CFLAGS) -o $@ $^ -lm
 $(UT)/fortran_read_test: $(UT)/fortran_read_test.o $(BUILD)/compat/io/fortran_read.o
 	$(CC) $(UNIT_CFLAGS) -o $@ $^ -lm
-$(UT)/fast_io_test: $(UT)/fast_io_test.o $(BUILD)/compat/io/fortran_format.o $(BUILD)/compat/io/fortran_read.o
+$(UT)/fast_io_test $(UT)/fast_io_gf: $(UT)/$$(@F).o $(BUILD)/compat/io/fortran_format.o $(BUILD)/compat/io/fortran_read.o
 	$(CC) $(UNIT_CFLAGS) -o $@ $^ -lm
 $(UT)/deck_c: $(UT)/deck_c.o $(BUILD)/compat/io/list_directed.o $(BUILD)/compat/io/msph_error.o
 	$(CC) $(UNIT_CFLAGS) -o $@ $^ -lm
