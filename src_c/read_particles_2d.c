@@ -1,7 +1,10 @@
 /* read_particles_2d.c -- the fixed 7E16.8 layout x, z, u, w, rho, p, m
  * (the pressure is recomputed later from rho); every field present and a
  * number, rho and m positive; x, z read into the XZ kind, the rest into
- * single (spec file-formats.md 2.2; twin of legacy_f/read_particles_2D.f). */
+ * single (spec file-formats.md 2.2; twin of legacy_f/read_particles_2D.f).
+ * The file is read in blocks (line_reader), each field through the fast
+ * path of fortran_read first; the error checks run only for the fields it
+ * does not take. */
 #include "read_particles_2d.h"
 
 #include <stdio.h>
@@ -9,7 +12,7 @@
 #include <string.h>
 
 #include "fortran_read.h"
-#include "list_directed.h"
+#include "line_reader.h"
 
 /* a position field, rounded once from the text to the XZ kind (single:
  * the value already read into v4) */
@@ -33,32 +36,36 @@ int read_particles_2d(struct sph_state *s, int ifile)
     else
         snprintf(fname, sizeof fname, "PART_%04d", ifile);
     msph_error *e = &s->err;
-    char *text;
-    long size;
-    if (ld_load_file(fname, &text, &size, e) != MSPH_OK)
+    line_reader lr;
+    if (lr_open(&lr, fname) != 0)
         return msph_error_set(e, MSPH_EIO, fname, 0, "particles",
                               "cannot open the file");
-    long pos = 0;
     int st = MSPH_OK;
     for (int i = 1; i <= s->ii->np && st == MSPH_OK; i++) {
-        if (pos >= size) {
+        const char *text;
+        size_t n;
+        int got = lr_next(&lr, &text, &n);
+        if (got < 0) {
+            st = msph_error_set(e, MSPH_EIO, fname, 0, "particles",
+                                "cannot open the file");
+            break;
+        }
+        if (got == 0) {
             st = msph_error_set(e, MSPH_EINPUT, fname, i, "particle",
                                 "missing: the file ends before the np "
                                 "particles that INDAT line 26 announces");
             break;
         }
-        long n = (long)strcspn(text + pos, "\n");
         /* the line in place when it has the 112 columns, else a copy
          * padded with blanks */
-        const char *line = text + pos;
+        const char *line = text;
         char padded[7 * 16 + 1];
         if (n < 112) {
             memset(padded, ' ', sizeof padded);
-            memcpy(padded, line, (size_t)n);
+            memcpy(padded, line, n);
             padded[112] = '\0';
             line = padded;
         }
-        pos += n + 1;
         float v[7];
         for (int k = 0; k < 7 && st == MSPH_OK; k++) {
             if (fort_read_real4_quick(line + 16 * k, 16, 8, &v[k]) == 0)
@@ -91,6 +98,6 @@ int read_particles_2d(struct sph_state *s, int ifile)
             st = msph_error_set(e, MSPH_EINPUT, fname, i, "field 7 (m)",
                                 "mass must be positive");
     }
-    free(text);
+    lr_close(&lr);
     return st;
 }
