@@ -105,15 +105,9 @@ int fort_read_real8_ref(const char *field, int w, int d, double *v)
     return 0;
 }
 
-/* -- the fast path.  It takes only fields of the form
- *   blanks [sign] digits [. digits] [(E|e) [sign] digits | sign digits] blanks
- * (the field may end early at a NUL or newline, as in normalise) with at
- * least one mantissa digit, at most 19 significant ones and at most 4
- * exponent digits; everything else (blanks inside, tabs, D or Q exponents,
- * a lone sign, junk) goes to the reference, which then accepts or refuses
- * it exactly as before.  The value is m x 10^q with m the integer of the
- * mantissa digits. */
-/* the canonical E16.8 text that gfortran and fort_e16_8 write,
+/* -- the fast path.
+ *
+ * The canonical E16.8 text that gfortran and fort_e16_8 write,
  * "  0.ddddddddE+xx" or " -0.ddddddddE-xx", read at fixed columns (the
  * common case of quick_decimal, with the same result); 0 = read, 1 = not
  * this layout */
@@ -146,6 +140,14 @@ static int e16_8_layout(const char *f, uint64_t *m, int *q, int *neg)
     return 0;
 }
 
+/* The fields the fast path takes: fields of the form
+ *   blanks [sign] digits [. digits] [(E|e) [sign] digits | sign digits] blanks
+ * (the field may end early at a NUL or newline, as in normalise) with at
+ * least one mantissa digit, at most 19 significant ones and at most 4
+ * exponent digits; everything else (blanks inside, tabs, D or Q exponents,
+ * a lone sign, junk) goes to the reference, which then accepts or refuses
+ * it exactly as before.  The value is m x 10^q with m the integer of the
+ * mantissa digits. */
 static int quick_decimal(const char *f, int w, int d, uint64_t *m, int *q,
                          int *neg)
 {
