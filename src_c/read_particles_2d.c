@@ -1,7 +1,10 @@
 /* read_particles_2d.c -- the fixed 7E16.8 layout x, z, u, w, rho, p, m
  * (the pressure is recomputed later from rho); every field present and a
  * number, rho and m positive; x, z read into the XZ kind, the rest into
- * single (spec file-formats.md 2.2; twin of legacy_f/read_particles_2D.f). */
+ * single (spec file-formats.md 2.2; twin of legacy_f/read_particles_2D.f).
+ * The file is read in blocks (line_reader), each field through the fast
+ * path of fortran_read first; the error checks run only for the fields it
+ * does not take. */
 #include "read_particles_2d.h"
 
 #include <stdio.h>
@@ -9,22 +12,19 @@
 #include <string.h>
 
 #include "fortran_read.h"
-#include "list_directed.h"
+#include "line_reader.h"
 
-/* a position field, rounded once from the text to the XZ kind */
-static int read_xz(const char *f, xz_t *v)
+/* a position field, rounded once from the text to the XZ kind (single:
+ * the value already read into v4) */
+static void read_xz(const char *f, float v4, xz_t *v)
 {
-    int r;
     if (MSPH_XZ_KIND == 8) {
         double d;
-        r = fort_read_real8(f, 16, 8, &d);
-        *v = (xz_t)d;
+        if (fort_read_real8(f, 16, 8, &d) == 0)
+            *v = (xz_t)d;
     } else {
-        float x;
-        r = fort_read_real4(f, 16, 8, &x);
-        *v = x;
+        *v = v4;
     }
-    return r;
 }
 
 int read_particles_2d(struct sph_state *s, int ifile)
@@ -36,28 +36,40 @@ int read_particles_2d(struct sph_state *s, int ifile)
     else
         snprintf(fname, sizeof fname, "PART_%04d", ifile);
     msph_error *e = &s->err;
-    char *text;
-    long size;
-    if (ld_load_file(fname, &text, &size, e) != MSPH_OK)
+    line_reader lr;
+    if (lr_open(&lr, fname) != 0)
         return msph_error_set(e, MSPH_EIO, fname, 0, "particles",
                               "cannot open the file");
-    long pos = 0;
     int st = MSPH_OK;
     for (int i = 1; i <= s->ii->np && st == MSPH_OK; i++) {
-        if (pos >= size) {
+        const char *text;
+        size_t n;
+        int got = lr_next(&lr, &text, &n);
+        if (got < 0) {
+            st = msph_error_set(e, MSPH_EIO, fname, 0, "particles",
+                                "cannot open the file");
+            break;
+        }
+        if (got == 0) {
             st = msph_error_set(e, MSPH_EINPUT, fname, i, "particle",
                                 "missing: the file ends before the np "
                                 "particles that INDAT line 26 announces");
             break;
         }
-        long n = (long)strcspn(text + pos, "\n");
-        char line[7 * 16 + 1];
-        memset(line, ' ', sizeof line);
-        memcpy(line, text + pos, (size_t)(n < 112 ? n : 112));
-        line[112] = '\0';
-        pos += n + 1;
+        /* the line in place when it has the 112 columns, else a copy
+         * padded with blanks */
+        const char *line = text;
+        char padded[7 * 16 + 1];
+        if (n < 112) {
+            memset(padded, ' ', sizeof padded);
+            memcpy(padded, line, n);
+            padded[112] = '\0';
+            line = padded;
+        }
         float v[7];
         for (int k = 0; k < 7 && st == MSPH_OK; k++) {
+            if (fort_read_real4_quick(line + 16 * k, 16, 8, &v[k]) == 0)
+                continue;
             char field[17], item[32];
             memcpy(field, line + 16 * k, 16);
             field[16] = '\0';
@@ -72,8 +84,8 @@ int read_particles_2d(struct sph_state *s, int ifile)
         }
         if (st != MSPH_OK)
             break;
-        read_xz(line, &s->xp[i]);
-        read_xz(line + 16, &s->zp[i]);
+        read_xz(line, v[0], &s->xp[i]);
+        read_xz(line + 16, v[1], &s->zp[i]);
         s->up[i] = v[2];
         s->wp[i] = v[3];
         s->rhop[i] = v[4];
@@ -86,6 +98,6 @@ int read_particles_2d(struct sph_state *s, int ifile)
             st = msph_error_set(e, MSPH_EINPUT, fname, i, "field 7 (m)",
                                 "mass must be positive");
     }
-    free(text);
+    lr_close(&lr);
     return st;
 }
