@@ -3,7 +3,7 @@
 #   make                 build everything into build/
 #   make run             build, run the default case (inputs/dambreak.txt) with msph
 #                        (DECK=deck.txt another deck, RUN_DIR=folder another folder)
-#   make test            build and run the whole test suite
+#   make test            build and run the whole test suite (on every core)
 #   make check           build the C unit tests and run them
 #   make reference       regenerate the stored legacy outputs compare/reference/
 #   make list-modules    every legacy_f routine's C twin (modules, header twins, others)
@@ -253,7 +253,12 @@ RUN_DIR ?= out/$(basename $(notdir $(DECK)))
 run: all
 	@tests/tools/run_msph.sh "$(DECK)" "$(RUN_DIR)"
 
-test: all unit-tests
+# make test: the build first, on every core (make -j$(NPROC) unless make
+# was given -j), then the scripts, run on every core (tests/run_tests.sh,
+# JOBS=n to choose; docs/testing.md)
+NPROC  := $(shell nproc 2>/dev/null || echo 1)
+test:
+	@$(MAKE) --no-print-directory $(if $(filter -j%,$(MAKEFLAGS))$(findstring jobserver,$(MAKEFLAGS)),,-j$(NPROC)) all unit-tests
 	@tests/run_tests.sh
 
 reference: all
