@@ -1,7 +1,7 @@
 # Micro-SPH -- top-level build.  See README.md.
 #
 #   make                 build everything into build/
-#   make run             build, run the default case (inputs/dambreak.txt) with msph
+#   make run             build msph, run the default case (inputs/dambreak.txt) with it
 #                        (DECK=deck.txt another deck, RUN_DIR=folder another folder)
 #   make test            build and run the whole test suite (on every core)
 #   make check           build the C unit tests and run them
@@ -250,7 +250,8 @@ include tests/unit/unit.mk
 # created; an older run there is replaced only when the new one succeeds
 DECK    ?= inputs/dambreak.txt
 RUN_DIR ?= out/$(basename $(notdir $(DECK)))
-run: all
+# (msph only: the program it runs; make builds the rest)
+run: $(BIN)/msph
 	@tests/tools/run_msph.sh "$(DECK)" "$(RUN_DIR)"
 
 # make test: the build first, on every core (make -j$(NPROC) unless make

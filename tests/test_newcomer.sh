@@ -6,7 +6,8 @@
 # as the stored legacy_f answer file of that deck (compare/reference, made
 # by `make reference` from legacy_f, which matches the real SPHysics).
 # Then the README's other forms: RUN_DIR with missing parents, a failed
-# run that leaves the older run in place.
+# run that leaves the older run in place.  make run builds msph alone; the
+# comparisons use the msph-compare of the tree under test ($BIN).
 set -u
 . "$(dirname "$0")/tools/common.sh"
 w=$(tmpdir); trap 'chmod -R u+w "$w" 2>/dev/null; rm -rf "$w"' EXIT
@@ -29,18 +30,18 @@ fi
 grep -q "^Done in .* in out/$name " "$w/run.log" && pass "newcomer: make run says where the outputs are" || fail "newcomer: make run does not say where the outputs are: $(tail -1 "$w/run.log")"
 o=out/$name
 ref=compare/reference/$name.h5
-if build/bin/msph-compare "$ref" "$o" > "$w/cmp.log" 2>&1; then
+if "$BIN/msph-compare" "$ref" "$o" > "$w/cmp.log" 2>&1; then
   pass "newcomer: out/$name holds the legacy_f answer file's bytes"
 else
   fail "newcomer: out/$name differs from $ref: $(grep -v '^agree' "$w/cmp.log" | tail -2 | tr '\n' ' ')"
 fi
-nref=$(build/bin/msph-compare --list "$ref" | sed -n 's/.*: \([0-9]*\) files.*/\1/p')
+nref=$("$BIN/msph-compare" --list "$ref" | sed -n 's/.*: \([0-9]*\) files.*/\1/p')
 nout=$(ls "$o" | grep -vc '\.log$')
 [ "$nref" -gt 0 ] && [ "$nout" = "$nref" ] && pass "newcomer: all $nref files, no more, no fewer" || fail "newcomer: $nout files in $o, the answer file has $nref"
 [ -s "$o/msph.log" ] && grep -q "are in out/$name\$" "$o/msph.log" && pass "newcomer: the log is in the run folder and names it" || fail "newcomer: $o/msph.log missing or names another folder"
 ls -a out | grep -q partial && fail "newcomer: a staging folder was left in out/" || pass "newcomer: no staging folder left"
 # RUN_DIR whose parents do not exist
-if make run DECK=$deck RUN_DIR=deep/a/b > "$w/run2.log" 2>&1 && build/bin/msph-compare "$ref" deep/a/b > /dev/null 2>&1; then
+if make run DECK=$deck RUN_DIR=deep/a/b > "$w/run2.log" 2>&1 && "$BIN/msph-compare" "$ref" deep/a/b > /dev/null 2>&1; then
   pass "newcomer: make run RUN_DIR=deep/a/b creates the parents"
 else
   fail "newcomer: make run RUN_DIR=deep/a/b: $(tail -2 "$w/run2.log" | tr '\n' ' ')"
