@@ -10,10 +10,23 @@ fail() { echo "FAIL $*"; FAILED=1; }
 skip() { echo "SKIP $*"; }
 FAILED=0
 # cmp_files REFDIR TESTDIR FILE...: byte comparison; prints the differing names
+# (the FILEs REFDIR has; missing from TESTDIR counts as differing).  First
+# one comparison of all of them end to end: when every file is a regular
+# file with the same size on both sides, equal concatenations mean equal
+# files; only otherwise file by file (a few processes instead of one per
+# file: test_hybrid compares some 7000 files)
 cmp_files() {
-  local r=$1 t=$2; shift 2; local bad=""
+  local r=$1 t=$2; shift 2; local bad="" f have=() plain=1
   for f in "$@"; do
     [ -e "$r/$f" ] || continue
+    have+=("$f"); [ -f "$r/$f" ] && [ -f "$t/$f" ] || plain=0
+  done
+  if [ $plain = 1 ] && [ ${#have[@]} -gt 1 ] &&
+     [ "$(cd "$r" && stat -c %s -- "${have[@]}")" = "$(cd "$t" && stat -c %s -- "${have[@]}")" ] &&
+     cmp -s <(cd "$r" && cat -- "${have[@]}") <(cd "$t" && cat -- "${have[@]}"); then
+    echo ""; return
+  fi
+  for f in "${have[@]}"; do
     cmp -s "$r/$f" "$t/$f" || bad="$bad $f"
   done
   echo "$bad"
