@@ -1,9 +1,9 @@
 # Micro-SPH -- top-level build.  See README.md.
 #
 #   make                 build everything into build/
-#   make run             build, run the default case (inputs/dambreak.txt) with msph
+#   make run             build msph, run the default case (inputs/dambreak.txt) with it
 #                        (DECK=deck.txt another deck, RUN_DIR=folder another folder)
-#   make test            build and run the whole test suite
+#   make test            build and run the whole test suite (on every core)
 #   make check           build the C unit tests and run them
 #   make reference       regenerate the stored legacy outputs compare/reference/
 #   make list-modules    every legacy_f routine's C twin (modules, header twins, others)
@@ -282,10 +282,16 @@ include tests/unit/unit.mk
 # created; an older run there is replaced only when the new one succeeds
 DECK    ?= inputs/dambreak.txt
 RUN_DIR ?= out/$(basename $(notdir $(DECK)))
-run: all
+# (msph only: the program it runs; make builds the rest)
+run: $(BIN)/msph
 	@tests/tools/run_msph.sh "$(DECK)" "$(RUN_DIR)"
 
-test: all unit-tests
+# make test: the build first, on every core (make -j$(NPROC) unless make
+# was given -j), then the scripts, run on every core (tests/run_tests.sh,
+# JOBS=n to choose; docs/testing.md)
+NPROC  := $(shell nproc 2>/dev/null || echo 1)
+test:
+	@$(MAKE) --no-print-directory $(if $(filter -j%,$(MAKEFLAGS))$(findstring jobserver,$(MAKEFLAGS)),,-j$(NPROC)) all unit-tests
 	@tests/run_tests.sh
 
 reference: all
