@@ -5,6 +5,7 @@
  * (positions are xz_t). */
 #include "sph_state.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -38,12 +39,34 @@ int sph_state_init(struct sph_state *s)
     return MSPH_OK;
 }
 
-/* frees every array of the array blocks sized by particles and boundary
- * particles, and the cell arrays too when cells is 1 */
+/* The particle-sized arrays (every array whose COUNT_ is not 0) live in
+ * one zeroed block, s->arrays: array number k (in the order of
+ * sph_fields.h) starts at a page boundary plus 64 k' bytes, k' = k mod 64,
+ * and takes a whole number of pages.  A separate allocation per array
+ * would, for large runs, give every array its own page-aligned mapping, so
+ * that element i of the twenty-odd arrays a pair touches falls into one
+ * cache set of the L1 (64 sets of 64 bytes: a 4096-byte period) and they
+ * evict one another; staggered by 64 bytes they spread over the sets.
+ * Nothing else changes: each array is still zeroed, has its own type and
+ * does not overlap any other. */
+enum { ARRAY_PAGE = 4096, ARRAY_LINE = 64, ARRAY_SETS = ARRAY_PAGE / ARRAY_LINE };
+
+/* the byte size of the slot of array number k holding bytes bytes: its
+ * stagger and its bytes, rounded up to whole pages */
+static size_t array_slot(size_t bytes, int k)
+{
+    size_t lead = (size_t)(k % ARRAY_SETS) * ARRAY_LINE;
+    return (lead + bytes + ARRAY_PAGE - 1) / ARRAY_PAGE * ARRAY_PAGE;
+}
+
+/* frees the block of the particle-sized arrays, and the cell arrays too
+ * when cells is 1 */
 static void free_arrays(struct sph_state *s, int cells)
 {
 #define FREE_ARRAY(type, name, range, meaning, unit)                           \
-    if (cells || COUNT_##range(1, 1) > 0) {                                    \
+    if (COUNT_##range(1, 1) > 0) {                                             \
+        s->name = NULL;                                                        \
+    } else if (cells) {                                                        \
         free(s->name);                                                         \
         s->name = NULL;                                                        \
     }
@@ -51,6 +74,8 @@ static void free_arrays(struct sph_state *s, int cells)
     SPH_BLOCKS(SPH_SKIP, FREE_BLOCK)
 #undef FREE_BLOCK
 #undef FREE_ARRAY
+    free(s->arrays);
+    s->arrays = NULL;
 }
 
 void sph_state_free(struct sph_state *s)
@@ -74,19 +99,34 @@ int sph_state_reserve(struct sph_state *s, int np, int nb)
     }
     free_arrays(s, 0);
     size_t n1 = (size_t)np + 1, b1 = (size_t)nb + 1;
-    int fail = 0;
-#define ALLOC_ARRAY(type, name, range, meaning, unit)                          \
+    /* the block's size, then one zeroed allocation aligned to a page */
+    size_t total = 0;
+    int k = 0;
+#define SIZE_ARRAY(type, name, range, meaning, unit)                           \
     if (COUNT_##range(n1, b1) > 0)                                             \
-        fail |= (s->name = calloc(COUNT_##range(n1, b1), sizeof(type))) == NULL;
-#define ALLOC_BLOCK(block, LIST) LIST(ALLOC_ARRAY)
-    SPH_BLOCKS(SPH_SKIP, ALLOC_BLOCK)
-#undef ALLOC_BLOCK
-#undef ALLOC_ARRAY
-    if (fail) {
-        free_arrays(s, 0);
+        total += array_slot(COUNT_##range(n1, b1) * sizeof(type), k++);
+#define SIZE_BLOCK(block, LIST) LIST(SIZE_ARRAY)
+    SPH_BLOCKS(SPH_SKIP, SIZE_BLOCK)
+#undef SIZE_BLOCK
+#undef SIZE_ARRAY
+    s->arrays = calloc(1, total + ARRAY_PAGE);
+    if (s->arrays == NULL)
         return msph_error_set(&s->err, MSPH_ENOMEM, NULL, 0, NULL,
                               "out of memory for %d particles", np);
+    char *base = (char *)s->arrays;
+    base += (ARRAY_PAGE - (uintptr_t)base % ARRAY_PAGE) % ARRAY_PAGE;
+    size_t at = 0;
+    k = 0;
+#define PLACE_ARRAY(type, name, range, meaning, unit)                          \
+    if (COUNT_##range(n1, b1) > 0) {                                           \
+        s->name = (type *)(void *)(base + at +                                 \
+                                   (size_t)(k % ARRAY_SETS) * ARRAY_LINE);     \
+        at += array_slot(COUNT_##range(n1, b1) * sizeof(type), k++);           \
     }
+#define PLACE_BLOCK(block, LIST) LIST(PLACE_ARRAY)
+    SPH_BLOCKS(SPH_SKIP, PLACE_BLOCK)
+#undef PLACE_BLOCK
+#undef PLACE_ARRAY
     s->np_cap = np;
     s->nb_cap = nb;
     return MSPH_OK;

@@ -42,6 +42,8 @@ struct sph_state {
     int dynamic;    /* 1: storage grows (msph); 0: legacy COMMON capacities */
     msph_error err; /* the error of the last failing call */
     struct sph_scalars *own; /* msph: storage of the scalar blocks */
+    void *arrays; /* msph: the one allocation holding every particle-sized
+                     array (sph_state.c); NULL in a hybrid build */
 };
 
 /* number of particles of kind (1 boundary, 2 fluid) in cell c */
