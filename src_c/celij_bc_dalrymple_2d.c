@@ -7,20 +7,24 @@
 #include "cell_visit.h"
 #include "pair_dalrymple_2d.h"
 
+static inline __attribute__((always_inline)) void
+visit(struct sph_state *s, struct sph_visit_acc *acc, const struct sph_cells *v,
+      struct sph_combo c)
+{
+    visit_neighbour_cells(s, acc, v->j1, v->j2, v->kind_p1, v->ini_kind_p2,
+                          v->lx2, pair_dalrymple_2d, c);
+}
+
 void celij_bc_dalrymple_2d(struct sph_state *s, int j1, int j2, int kind_p1,
                            int ini_kind_p2, int lx2)
 {
     struct sph_visit_acc acc = pair_visit_start();
-    /* the kernel correction selects the pair function (sph_pass.h) */
-    int kcor = s->ii->i_kernelcorrection;
-    if (kcor == SPH_KERCOR_KGC)
-        visit_neighbour_cells(s, &acc, j1, j2, kind_p1, ini_kind_p2, lx2,
-                              pair_dalrymple_kgc_2d);
-    else if (kcor == SPH_KERCOR_KC)
-        visit_neighbour_cells(s, &acc, j1, j2, kind_p1, ini_kind_p2, lx2,
-                              pair_dalrymple_kc_2d);
-    else
-        visit_neighbour_cells(s, &acc, j1, j2, kind_p1, ini_kind_p2, lx2,
-                              pair_dalrymple_2d);
+    struct sph_cells v = {.j1 = j1,
+                          .j2 = j2,
+                          .kind_p1 = kind_p1,
+                          .ini_kind_p2 = ini_kind_p2,
+                          .lx2 = lx2};
+    /* the loop compiled for the run's combination (sph_combo.h) */
+    sph_combo_forces(s, &acc, &v, visit, SPH_COMBO_KERCOR_ALL);
     pair_visit_end(s, &acc);
 }

@@ -1,20 +1,34 @@
-/* celij_bc_monaghan_floatingbodies_riemannconservative_2d.c -- neighbour-cell visit of the force
- * evaluation with Monaghan boundaries in a run with floating bodies and the conservative Riemann formulation:
- * pair_monaghan_floatingbodies_riemannconservative_2d over the pairs of the two cells; in pass A
- * the partners are boundary, then fluid particles (spec floating-bodies.md 3.4,
- * 3.1, algorithm.md 5.2; twin of
+/* celij_bc_monaghan_floatingbodies_riemannconservative_2d.c -- neighbour-cell
+ * visit of the force evaluation with Monaghan boundaries in a run with floating
+ * bodies and the conservative Riemann formulation:
+ * pair_monaghan_floatingbodies_riemannconservative_2d over the pairs of the two
+ * cells; in pass A the partners are boundary, then fluid particles (spec
+ * floating-bodies.md 3.4, 3.1, algorithm.md 5.2; twin of
  * legacy_f/celij_BC_Monaghan_FloatingBodies_RiemannConservative_2D.f). */
 #include "celij_bc_monaghan_floatingbodies_riemannconservative_2d.h"
 
 #include "cell_visit.h"
 #include "pair_monaghan_floatingbodies_riemannconservative_2d.h"
 
-void celij_bc_monaghan_floatingbodies_riemannconservative_2d(struct sph_state *s, int j1, int j2,
-                                    int kind_p1, int ini_kind_p2, int lx2)
+static inline __attribute__((always_inline)) void
+visit(struct sph_state *s, struct sph_visit_acc *acc, const struct sph_cells *v,
+      struct sph_combo c)
+{
+    visit_neighbour_cells(
+        s, acc, v->j1, v->j2, v->kind_p1, v->ini_kind_p2, v->lx2,
+        pair_monaghan_floatingbodies_riemannconservative_2d, c);
+}
+
+void celij_bc_monaghan_floatingbodies_riemannconservative_2d(
+    struct sph_state *s, int j1, int j2, int kind_p1, int ini_kind_p2, int lx2)
 {
     struct sph_visit_acc acc = pair_visit_start();
-    visit_neighbour_cells(s, &acc, j1, j2, kind_p1,
-                          kind_p1 == 1 ? 1 : ini_kind_p2, lx2,
-                          pair_monaghan_floatingbodies_riemannconservative_2d);
+    struct sph_cells v = {.j1 = j1,
+                          .j2 = j2,
+                          .kind_p1 = kind_p1,
+                          .ini_kind_p2 = kind_p1 == 1 ? 1 : ini_kind_p2,
+                          .lx2 = lx2};
+    /* the loop compiled for the run's combination (sph_combo.h) */
+    sph_combo_forces(s, &acc, &v, visit, SPH_COMBO_KERCOR_NONE);
     pair_visit_end(s, &acc);
 }

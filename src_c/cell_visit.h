@@ -24,6 +24,7 @@
 #define MSPH_CELL_VISIT_H
 
 #include "periodicitycorrection_2d.h"
+#include "sph_combo.h"
 #include "sph_state.h"
 
 /* what the pairs of one visit accumulate that is not per particle: the
@@ -36,8 +37,11 @@ struct sph_visit_acc {
                          riemann-and-corrections.md 4.6 item 5, 11 #3) */
 };
 
+/* a pair function: the interaction of pair (i, j) in the combination c of
+ * run constants (sph_combo.h: constants in each inlined copy) */
 typedef void (*sph_pair_fn)(struct sph_state *s, struct sph_visit_acc *acc,
-                            int i, int j, xz_t drx, xz_t drz, float rr2);
+                            struct sph_combo c, int i, int j, xz_t drx,
+                            xz_t drz, float rr2);
 
 /* neighbour-cell visit: every particle of kind kind_p1 in cell j1 against
  * every particle of kinds ini_kind_p2..2 in cell j2, in list order; the
@@ -45,7 +49,7 @@ typedef void (*sph_pair_fn)(struct sph_state *s, struct sph_visit_acc *acc,
 static inline __attribute__((always_inline)) void
 visit_neighbour_cells(struct sph_state *s, struct sph_visit_acc *acc, int j1,
                       int j2, int kind_p1, int ini_kind_p2, int lx2,
-                      sph_pair_fn pair)
+                      sph_pair_fn pair, struct sph_combo c)
 {
     int periodic = s->ii->i_periodicOBs[0] == 1;
     float fourh2 = s->cr->fourh2;
@@ -66,7 +70,7 @@ visit_neighbour_cells(struct sph_state *s, struct sph_visit_acc *acc, int j1,
                     periodicitycorrection_2d(s, i, j, &drx, lx2);
                 float rr2 = (float)(drx * drx + drz * drz);
                 if (rr2 < fourh2 && rr2 > 1.e-18f)
-                    pair(s, acc, i, j, drx, drz, rr2);
+                    pair(s, acc, c, i, j, drx, drz, rr2);
             }
         }
     }
@@ -77,7 +81,7 @@ visit_neighbour_cells(struct sph_state *s, struct sph_visit_acc *acc, int j1,
  * correction */
 static inline __attribute__((always_inline)) void
 visit_same_cell(struct sph_state *s, struct sph_visit_acc *acc, int j1,
-                int kind_p1, sph_pair_fn pair)
+                int kind_p1, sph_pair_fn pair, struct sph_combo c)
 {
     float fourh2 = s->cr->fourh2;
     const int *list1 = sph_cell_list(s, j1, kind_p1);
@@ -92,7 +96,7 @@ visit_same_cell(struct sph_state *s, struct sph_visit_acc *acc, int j1,
             xz_t drz = s->zp[i] - s->zp[j];
             float rr2 = (float)(drx * drx + drz * drz);
             if (rr2 < fourh2 && rr2 > 1.e-18f)
-                pair(s, acc, i, j, drx, drz, rr2);
+                pair(s, acc, c, i, j, drx, drz, rr2);
         }
     }
 }
@@ -101,8 +105,8 @@ visit_same_cell(struct sph_state *s, struct sph_visit_acc *acc, int j1,
  * every pair with j after i in the list (the floating-body variants'
  * first part of a pass-A self visit, floating-bodies.md 3.1) */
 static inline __attribute__((always_inline)) void
-visit_same_cell_boundary(struct sph_state *s, struct sph_visit_acc *acc,
-                         int j1, sph_pair_fn pair)
+visit_same_cell_boundary(struct sph_state *s, struct sph_visit_acc *acc, int j1,
+                         sph_pair_fn pair, struct sph_combo c)
 {
     float fourh2 = s->cr->fourh2;
     const int *list1 = sph_cell_list(s, j1, 1);
@@ -115,7 +119,7 @@ visit_same_cell_boundary(struct sph_state *s, struct sph_visit_acc *acc,
             xz_t drz = s->zp[i] - s->zp[j];
             float rr2 = (float)(drx * drx + drz * drz);
             if (rr2 < fourh2 && rr2 > 1.e-18f)
-                pair(s, acc, i, j, drx, drz, rr2);
+                pair(s, acc, c, i, j, drx, drz, rr2);
         }
     }
 }

@@ -10,6 +10,7 @@ void coh_cal_celij(struct sph_state *s, int j1, int j2, int kind_p1,
                    int ini_kind_p2, int lx2)
 {
     struct sph_visit_acc acc = {0}; /* (no monitor in this pass) */
+    /* (the adhesion kernel is no run choice: no copy per combination) */
     visit_neighbour_cells(s, &acc, j1, j2, kind_p1, ini_kind_p2, lx2,
-                          pair_coh_2d);
+                          pair_coh_2d, sph_combo_of_run(s));
 }

@@ -9,5 +9,6 @@
 void coh_cal_selfij(struct sph_state *s, int j1, int kind_p1)
 {
     struct sph_visit_acc acc = {0}; /* (no monitor in this pass) */
-    visit_same_cell(s, &acc, j1, kind_p1, pair_coh_2d);
+    /* (the adhesion kernel is no run choice: no copy per combination) */
+    visit_same_cell(s, &acc, j1, kind_p1, pair_coh_2d, sph_combo_of_run(s));
 }

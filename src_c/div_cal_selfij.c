@@ -6,8 +6,17 @@
 #include "cell_visit.h"
 #include "pair_div_2d.h"
 
+static inline __attribute__((always_inline)) void
+visit(struct sph_state *s, struct sph_visit_acc *acc, const struct sph_cells *v,
+      struct sph_combo c)
+{
+    visit_same_cell(s, acc, v->j1, 2, pair_div_2d, c);
+}
+
 void div_cal_selfij(struct sph_state *s, int j1)
 {
     struct sph_visit_acc acc = {0}; /* (no monitor in this pass) */
-    visit_same_cell(s, &acc, j1, 2, pair_div_2d);
+    struct sph_cells v = {.j1 = j1};
+    /* the loop compiled for the run's kernel (sph_combo.h) */
+    sph_combo_kernel(s, &acc, &v, visit);
 }

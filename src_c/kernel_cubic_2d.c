@@ -2,27 +2,8 @@
  * branch (spec algorithm.md 3, 17.2; twin of legacy_f/kernel_cubic_2D.f). */
 #include "kernel_cubic_2d.h"
 
-#include <math.h>
-
 void kernel_cubic_2d(const struct sph_state *s, xz_t drx, xz_t drz, float rr2,
                      float *frx, float *frz, float *wab)
 {
-    const struct sph_const_r *cr = s->cr;
-    float rad = sqrtf(rr2);
-    float qq = rad / s->ir->h;
-    float fac;
-    if (rr2 > cr->hh) {
-        float tmq = 2.0f - qq;
-        float tm2 = tmq * tmq;
-        float tm3 = tm2 * tmq;
-        *wab = cr->a24 * tm3;
-        fac = cr->c2 * tm2 / rad;
-    } else {
-        float q2 = qq * qq;
-        float q3 = q2 * qq;
-        *wab = cr->a2 * (1.0f - 1.5f * q2 + 0.75f * q3);
-        fac = (cr->c1 * qq + cr->d1 * q2) / rad;
-    }
-    *frx = (float)(fac * drx);
-    *frz = (float)(fac * drz);
+    kernel_cubic_2d_inline(s, drx, drz, rr2, frx, frz, wab);
 }

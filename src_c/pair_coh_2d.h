@@ -15,9 +15,11 @@
  * one phase, gamma); the factor (beta m A)/r in single, then times the
  * separation */
 static inline void pair_coh_2d(struct sph_state *s, struct sph_visit_acc *acc,
-                               int i, int j, xz_t drx, xz_t drz, float rr2)
+                               struct sph_combo combo, int i, int j, xz_t drx,
+                               xz_t drz, float rr2)
 {
     (void)acc;
+    (void)combo; /* no run choice here */
     int nb = s->ii->nb;
     float rad = sqrtf(rr2), akern, fac, c;
     if (i <= nb) {

@@ -10,12 +10,12 @@
 
 /* colour: c_i += V_j W when j is in the coloured phase, and vice versa */
 static inline void pair_colour_2d(struct sph_state *s,
-                                  struct sph_visit_acc *acc, int i, int j,
-                                  xz_t drx, xz_t drz, float rr2)
+                                  struct sph_visit_acc *acc, struct sph_combo c,
+                                  int i, int j, xz_t drx, xz_t drz, float rr2)
 {
     (void)acc;
     float frx, frz, wab;
-    kernel_2d(s, drx, drz, rr2, &frx, &frz, &wab);
+    kernel_2d_of(c.kernel, s, drx, drz, rr2, &frx, &frz, &wab);
     int P = s->mi->icolour_phase;
     if (s->iphase[j] == P)
         s->colour[i] = s->colour[i] + s->pVol[j] * wab;

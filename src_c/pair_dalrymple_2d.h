@@ -9,48 +9,29 @@
 #include "pair_prepare.h"
 #include "viscosity_2d.h"
 
-/* the pair with the kernel correction kcor (enum sph_kercor) */
+/* the pair function (sph_pair_fn) in the combination c (sph_combo.h: the
+ * kernel, the viscosity and the kernel correction) */
 static inline __attribute__((always_inline)) void
-pair_dalrymple_kercor(struct sph_state *s, struct sph_visit_acc *acc, int i,
-                      int j, xz_t drx, xz_t drz, float rr2, int kcor)
+pair_dalrymple_2d(struct sph_state *s, struct sph_visit_acc *acc,
+                  struct sph_combo c, int i, int j, xz_t drx, xz_t drz,
+                  float rr2)
 {
+    int kcor = c.kercor;
     struct sph_pair q;
-    float pmp = pair_prepare(s, &q, i, j, drx, drz, rr2, kcor);
+    float pmp = pair_prepare(s, &q, i, j, drx, drz, rr2, c);
     pair_monitor(acc, &q);
     pair_pressure(s, &q, pmp, kcor);
-    if (s->ii->i_viscos == 3)
+    if (c.viscos == 3)
         pair_gradients(s, &q, kcor);
     float termi, termj;
     q.visc = pair_visc(s, i, j);
-    viscosity_2d(s, &q, &termi, &termj);
+    viscosity_2d_of(c.viscos, kcor, s, &q, &termi, &termj);
     pair_energy(s, &q, pmp, termi, termj, kcor);
     pair_continuity(s, &q, kcor);
     pair_xsph(s, &q);
     if (s->si->iSnapshot == 1 && s->ii->i_vort == 1 && i > s->ii->nb &&
         j > s->ii->nb)
         pair_vorticity(s, &q, kcor);
-}
-
-/* the pair functions (sph_pair_fn) of the three kernel corrections */
-static inline __attribute__((always_inline)) void
-pair_dalrymple_2d(struct sph_state *s, struct sph_visit_acc *acc, int i, int j,
-                  xz_t drx, xz_t drz, float rr2)
-{
-    pair_dalrymple_kercor(s, acc, i, j, drx, drz, rr2, SPH_KERCOR_NONE);
-}
-
-static inline __attribute__((always_inline)) void
-pair_dalrymple_kc_2d(struct sph_state *s, struct sph_visit_acc *acc, int i,
-                     int j, xz_t drx, xz_t drz, float rr2)
-{
-    pair_dalrymple_kercor(s, acc, i, j, drx, drz, rr2, SPH_KERCOR_KC);
-}
-
-static inline __attribute__((always_inline)) void
-pair_dalrymple_kgc_2d(struct sph_state *s, struct sph_visit_acc *acc, int i,
-                      int j, xz_t drx, xz_t drz, float rr2)
-{
-    pair_dalrymple_kercor(s, acc, i, j, drx, drz, rr2, SPH_KERCOR_KGC);
 }
 
 #endif /* MSPH_PAIR_DALRYMPLE_2D_H */

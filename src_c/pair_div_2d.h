@@ -11,13 +11,14 @@
 /* curvature sums of a pair of interface particles: dn = n^_j - n^_i,
  * num += V (dn.grad_i W), den += V W on both sides */
 static inline void pair_div_2d(struct sph_state *s, struct sph_visit_acc *acc,
-                               int i, int j, xz_t drx, xz_t drz, float rr2)
+                               struct sph_combo c, int i, int j, xz_t drx,
+                               xz_t drz, float rr2)
 {
     (void)acc;
     if (s->i_interface[i] != 1 || s->i_interface[j] != 1)
         return;
     float frx, frz, wab;
-    kernel_2d(s, drx, drz, rr2, &frx, &frz, &wab);
+    kernel_2d_of(c.kernel, s, drx, drz, rr2, &frx, &frz, &wab);
     float dnx = s->unx[j] - s->unx[i];
     float dnz = s->unz[j] - s->unz[i];
     float dot = dnx * frx + dnz * frz;

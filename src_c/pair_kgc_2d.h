@@ -16,11 +16,12 @@ static inline float kgc_sub(float m, float g, xz_t dx)
 }
 
 static inline void pair_kgc_2d(struct sph_state *s, struct sph_visit_acc *acc,
-                               int i, int j, xz_t drx, xz_t drz, float rr2)
+                               struct sph_combo c, int i, int j, xz_t drx,
+                               xz_t drz, float rr2)
 {
     (void)acc;
     float frx, frz, wab;
-    kernel_2d(s, drx, drz, rr2, &frx, &frz, &wab);
+    kernel_2d_of(c.kernel, s, drx, drz, rr2, &frx, &frz, &wab);
     float a = s->pVol[j] * frx;
     float b = s->pVol[j] * frz;
     s->kgc_M11[i] = kgc_sub(s->kgc_M11[i], a, drx);

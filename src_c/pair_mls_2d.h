@@ -10,12 +10,13 @@
 #include "kernel_2d.h"
 
 static inline void pair_mls_moments_2d(struct sph_state *s,
-                                       struct sph_visit_acc *acc, int i, int j,
+                                       struct sph_visit_acc *acc,
+                                       struct sph_combo c, int i, int j,
                                        xz_t drx, xz_t drz, float rr2)
 {
     (void)acc;
     float frx, frz, wab;
-    kernel_2d(s, drx, drz, rr2, &frx, &frz, &wab);
+    kernel_2d_of(c.kernel, s, drx, drz, rr2, &frx, &frz, &wab);
     float *ai = &s->A_MLS[6 * i], *aj = &s->A_MLS[6 * j];
     float vj = s->pVol[j], vi = s->pVol[i];
     ai[0] = ai[0] + wab * vj;
@@ -33,12 +34,13 @@ static inline void pair_mls_moments_2d(struct sph_state *s,
 }
 
 static inline void pair_mls_density_2d(struct sph_state *s,
-                                       struct sph_visit_acc *acc, int i, int j,
+                                       struct sph_visit_acc *acc,
+                                       struct sph_combo c, int i, int j,
                                        xz_t drx, xz_t drz, float rr2)
 {
     (void)acc;
     float frx, frz, wab;
-    kernel_2d(s, drx, drz, rr2, &frx, &frz, &wab);
+    kernel_2d_of(c.kernel, s, drx, drz, rr2, &frx, &frz, &wab);
     float wi = (float)((s->beta0_MLS[i] + s->beta1x_MLS[i] * drx +
                         s->beta1z_MLS[i] * drz) *
                        wab);

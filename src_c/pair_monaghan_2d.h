@@ -21,23 +21,26 @@ static inline float pair_wall_friction(const struct sph_state *s,
                    ((q->drx * gx + q->drz * gz) / (q->rr2 + s->cr->eta2)));
 }
 
-/* the pair with the kernel correction kcor (enum sph_kercor) */
+/* the pair function (sph_pair_fn) in the combination c (sph_combo.h: the
+ * kernel, the viscosity and the kernel correction) */
 static inline __attribute__((always_inline)) void
-pair_monaghan_kercor(struct sph_state *s, struct sph_visit_acc *acc, int i,
-                     int j, xz_t drx, xz_t drz, float rr2, int kcor)
+pair_monaghan_2d(struct sph_state *s, struct sph_visit_acc *acc,
+                 struct sph_combo c, int i, int j, xz_t drx, xz_t drz,
+                 float rr2)
 {
+    int kcor = c.kercor;
     struct sph_pair q;
     int nb = s->ii->nb;
-    float pmp = pair_prepare(s, &q, i, j, drx, drz, rr2, kcor);
+    float pmp = pair_prepare(s, &q, i, j, drx, drz, rr2, c);
     pair_monitor(acc, &q);
     float fxbp, fzbp, tau_w;
     if (i > nb && j > nb) {
         pair_pressure(s, &q, pmp, kcor);
-        if (s->ii->i_viscos == 3)
+        if (c.viscos == 3)
             pair_gradients(s, &q, kcor);
         float termi, termj;
         q.visc = pair_visc(s, i, j);
-        viscosity_2d(s, &q, &termi, &termj);
+        viscosity_2d_of(c.viscos, kcor, s, &q, &termi, &termj);
         pair_continuity(s, &q, kcor);
         pair_energy(s, &q, pmp, termi, termj, kcor);
         pair_xsph(s, &q);
@@ -59,28 +62,6 @@ pair_monaghan_kercor(struct sph_state *s, struct sph_visit_acc *acc, int i,
         s->ax[j] = s->ax[j] - tau_w * q.dux;
         s->az[j] = s->az[j] - tau_w * q.dwz;
     }
-}
-
-/* the pair functions (sph_pair_fn) of the three kernel corrections */
-static inline __attribute__((always_inline)) void
-pair_monaghan_2d(struct sph_state *s, struct sph_visit_acc *acc, int i, int j,
-                 xz_t drx, xz_t drz, float rr2)
-{
-    pair_monaghan_kercor(s, acc, i, j, drx, drz, rr2, SPH_KERCOR_NONE);
-}
-
-static inline __attribute__((always_inline)) void
-pair_monaghan_kc_2d(struct sph_state *s, struct sph_visit_acc *acc, int i,
-                    int j, xz_t drx, xz_t drz, float rr2)
-{
-    pair_monaghan_kercor(s, acc, i, j, drx, drz, rr2, SPH_KERCOR_KC);
-}
-
-static inline __attribute__((always_inline)) void
-pair_monaghan_kgc_2d(struct sph_state *s, struct sph_visit_acc *acc, int i,
-                     int j, xz_t drx, xz_t drz, float rr2)
-{
-    pair_monaghan_kercor(s, acc, i, j, drx, drz, rr2, SPH_KERCOR_KGC);
 }
 
 #endif /* MSPH_PAIR_MONAGHAN_2D_H */

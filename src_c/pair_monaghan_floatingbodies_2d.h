@@ -19,17 +19,18 @@
 #include "viscosity_2d.h"
 
 /* a fluid pair (3.3, both fluid); one gradient for i and j (no KGC with
- * bodies, SPH_KERCOR_NONE for the helpers) */
+ * bodies, SPH_KERCOR_NONE for the helpers); the viscosity of c */
 static inline __attribute__((always_inline)) void
-pair_fb_fluid(struct sph_state *s, struct sph_pair *q, float pmp, int iself)
+pair_fb_fluid(struct sph_state *s, struct sph_pair *q, float pmp, int iself,
+              struct sph_combo c)
 {
     int i = q->i, j = q->j;
     pair_pressure(s, q, pmp, SPH_KERCOR_NONE);
-    if (s->ii->i_viscos == 3)
+    if (c.viscos == 3)
         pair_gradients(s, q, SPH_KERCOR_NONE);
     float termi, termj;
     q->visc = pair_visc(s, i, j);
-    viscosity_2d(s, q, &termi, &termj);
+    viscosity_2d_of(c.viscos, c.kercor, s, q, &termi, &termj);
     pair_continuity(s, q, SPH_KERCOR_NONE);
     if (iself) {
         float en = 0.5f * pmp * (q->frx * q->dux + q->frz * q->dwz);
@@ -118,19 +119,20 @@ static inline void pair_fb_contact(struct sph_state *s,
     }
 }
 
-/* the pair with the kernel correction kcor (none or KC: check_indat_2d
- * refuses KGC with floating bodies, so G_j = G_i = F here) */
+/* the pair in the combination c (sph_combo.h); the kernel correction none
+ * or KC (read_bodies_2d refuses KGC with floating bodies, so G_j = G_i = F
+ * here: the visits have no KGC copy) */
 static inline __attribute__((always_inline)) void
 pair_monaghan_floatingbodies_2d(struct sph_state *s, struct sph_visit_acc *acc,
                                 int i, int j, xz_t drx, xz_t drz, float rr2,
-                                int iself, int kcor)
+                                int iself, struct sph_combo c)
 {
     struct sph_pair q;
     int nb = s->ii->nb;
-    float pmp = pair_prepare(s, &q, i, j, drx, drz, rr2, kcor);
+    float pmp = pair_prepare(s, &q, i, j, drx, drz, rr2, c);
     pair_monitor(acc, &q);
     if (i > nb && j > nb)
-        pair_fb_fluid(s, &q, pmp, iself);
+        pair_fb_fluid(s, &q, pmp, iself, c);
     else if (i > nb)
         pair_fb_wall(s, &q, i, j, 1.0f, iself ? s->pVol[j] : s->pVol[i]);
     else if (j > nb)
@@ -142,39 +144,20 @@ pair_monaghan_floatingbodies_2d(struct sph_state *s, struct sph_visit_acc *acc,
 /* the two visits' pair functions (sph_pair_fn) */
 static inline __attribute__((always_inline)) void
 pair_monaghan_floatingbodies_celij_2d(struct sph_state *s,
-                                      struct sph_visit_acc *acc, int i, int j,
+                                      struct sph_visit_acc *acc,
+                                      struct sph_combo c, int i, int j,
                                       xz_t drx, xz_t drz, float rr2)
 {
-    pair_monaghan_floatingbodies_2d(s, acc, i, j, drx, drz, rr2, 0,
-                                    SPH_KERCOR_NONE);
+    pair_monaghan_floatingbodies_2d(s, acc, i, j, drx, drz, rr2, 0, c);
 }
 
 static inline __attribute__((always_inline)) void
 pair_monaghan_floatingbodies_self_2d(struct sph_state *s,
-                                     struct sph_visit_acc *acc, int i, int j,
-                                     xz_t drx, xz_t drz, float rr2)
+                                     struct sph_visit_acc *acc,
+                                     struct sph_combo c, int i, int j, xz_t drx,
+                                     xz_t drz, float rr2)
 {
-    pair_monaghan_floatingbodies_2d(s, acc, i, j, drx, drz, rr2, 1,
-                                    SPH_KERCOR_NONE);
-}
-
-/* the same with the kernel correction (KC) */
-static inline __attribute__((always_inline)) void
-pair_monaghan_floatingbodies_kc_celij_2d(struct sph_state *s,
-                                         struct sph_visit_acc *acc, int i,
-                                         int j, xz_t drx, xz_t drz, float rr2)
-{
-    pair_monaghan_floatingbodies_2d(s, acc, i, j, drx, drz, rr2, 0,
-                                    SPH_KERCOR_KC);
-}
-
-static inline __attribute__((always_inline)) void
-pair_monaghan_floatingbodies_kc_self_2d(struct sph_state *s,
-                                        struct sph_visit_acc *acc, int i, int j,
-                                        xz_t drx, xz_t drz, float rr2)
-{
-    pair_monaghan_floatingbodies_2d(s, acc, i, j, drx, drz, rr2, 1,
-                                    SPH_KERCOR_KC);
+    pair_monaghan_floatingbodies_2d(s, acc, i, j, drx, drz, rr2, 1, c);
 }
 
 #endif /* MSPH_PAIR_MONAGHAN_FLOATINGBODIES_2D_H */

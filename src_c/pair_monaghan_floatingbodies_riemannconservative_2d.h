@@ -37,15 +37,16 @@ static inline void pair_fb_riemann_c_wall(struct sph_state *s,
 static inline __attribute__((always_inline)) void
 pair_monaghan_floatingbodies_riemannconservative_2d(struct sph_state *s,
                                                     struct sph_visit_acc *acc,
-                                                    int i, int j, xz_t drx,
-                                                    xz_t drz, float rr2)
+                                                    struct sph_combo c, int i,
+                                                    int j, xz_t drx, xz_t drz,
+                                                    float rr2)
 {
     int nb = s->ii->nb;
     struct sph_pair q;
-    (void)pair_prepare(s, &q, i, j, drx, drz, rr2, SPH_KERCOR_NONE);
+    (void)pair_prepare(s, &q, i, j, drx, drz, rr2, c);
     pair_monitor(acc, &q);
     if (i > nb && j > nb)
-        riemann_c_fluid(s, acc, &q);
+        riemann_c_fluid(s, acc, &q, c);
     else if (i > nb)
         pair_fb_riemann_c_wall(s, &q, i, j, 1.0f);
     else if (j > nb)

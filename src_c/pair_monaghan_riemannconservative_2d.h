@@ -1,12 +1,12 @@
-/* pair_monaghan_riemannconservative_2d.h -- the interaction of one visited pair of
- * the conservative Riemann formulation with repulsive (Monaghan)
- * boundaries (spec riemann-and-corrections.md 7.3, 7.4): a fluid pair
- * takes the momentum-flux, mass, volume and energy rates from the
- * interface state of approx_riemannsolver_conservative_2d, the rho, rho u,
- * rho w, E gradient sums (gradients_calc_conservative_2d),
- * the laminar terms, XSPH and vorticity; a fluid-boundary pair only gives
- * the fluid particle the wall force times its density (no friction).
- * Called by celij_/self_bc_monaghan_riemannconservative_2d; twin of
+/* pair_monaghan_riemannconservative_2d.h -- the interaction of one visited pair
+ * of the conservative Riemann formulation with repulsive (Monaghan) boundaries
+ * (spec riemann-and-corrections.md 7.3, 7.4): a fluid pair takes the
+ * momentum-flux, mass, volume and energy rates from the interface state of
+ * approx_riemannsolver_conservative_2d, the rho, rho u, rho w, E gradient sums
+ * (gradients_calc_conservative_2d), the laminar terms, XSPH and vorticity; a
+ * fluid-boundary pair only gives the fluid particle the wall force times its
+ * density (no friction). Called by
+ * celij_/self_bc_monaghan_riemannconservative_2d; twin of
  * legacy_f/pair_Monaghan_RiemannConservative_2D.f. */
 #ifndef MSPH_PAIR_MONAGHAN_RIEMANNCONSERVATIVE_2D_H
 #define MSPH_PAIR_MONAGHAN_RIEMANNCONSERVATIVE_2D_H
@@ -53,10 +53,11 @@ static inline void riemann_c_rates(struct sph_state *s,
         s->aTE[j] + ((a->E * Di) + (a->p * ((a->u * g->ki) + (a->w * g->li))));
 }
 
-/* a fluid pair (7.3), shared with the floating-body variant */
+/* a fluid pair (7.3), shared with the floating-body variant; the
+ * viscosity of c */
 static inline __attribute__((always_inline)) void
 riemann_c_fluid(struct sph_state *s, struct sph_visit_acc *acc,
-                struct sph_pair *q)
+                struct sph_pair *q, struct sph_combo c)
 {
     int i = q->i, j = q->j;
     struct riemann_c_diff d = riemann_c_diff(s, i, j);
@@ -71,7 +72,7 @@ riemann_c_fluid(struct sph_state *s, struct sph_visit_acc *acc,
     gradients_calc_conservative_2d(s, q, &d);
     float termi, termj;
     q->visc = pair_visc(s, i, j);
-    viscosity_2d(s, q, &termi, &termj);
+    viscosity_2d_of(c.viscos, c.kercor, s, q, &termi, &termj);
     riemann_c_rates(s, q, &g, &a);
     pair_xsph(s, q);
     if (s->si->iSnapshot == 1 && s->ii->i_vort == 1)
@@ -79,16 +80,18 @@ riemann_c_fluid(struct sph_state *s, struct sph_visit_acc *acc,
 }
 
 static inline __attribute__((always_inline)) void
-pair_monaghan_riemannconservative_2d(struct sph_state *s, struct sph_visit_acc *acc,
-                           int i, int j, xz_t drx, xz_t drz, float rr2)
+pair_monaghan_riemannconservative_2d(struct sph_state *s,
+                                     struct sph_visit_acc *acc,
+                                     struct sph_combo c, int i, int j, xz_t drx,
+                                     xz_t drz, float rr2)
 {
     int nb = s->ii->nb;
     struct sph_pair q;
-    (void)pair_prepare(s, &q, i, j, drx, drz, rr2, SPH_KERCOR_NONE);
+    (void)pair_prepare(s, &q, i, j, drx, drz, rr2, c);
     pair_monitor(acc, &q);
     float fx, fz;
     if (i > nb && j > nb) {
-        riemann_c_fluid(s, acc, &q);
+        riemann_c_fluid(s, acc, &q, c);
     } else if (i > nb) {
         monaghanbc_2d(s, i, j, drx, drz, q.dux, q.dwz, &fx, &fz);
         s->ax[i] = s->ax[i] + fx * s->rhop[i];

@@ -1,11 +1,12 @@
-/* pair_monaghan_riemannnonconservative_2d.h -- the interaction of one visited pair of
- * the non-conservative Riemann formulation with repulsive (Monaghan)
+/* pair_monaghan_riemannnonconservative_2d.h -- the interaction of one visited
+ * pair of the non-conservative Riemann formulation with repulsive (Monaghan)
  * boundaries (spec riemann-and-corrections.md 6.1): a fluid pair takes the
  * pressure, density and energy rates from the interface state of
  * approx_riemannsolver_nonconservative_2d, the u, w, rho, e gradient sums,
  * the viscous terms, XSPH and vorticity; fluid-boundary pairs are those of
- * pair_monaghan_2d.  Called by celij_/self_bc_monaghan_riemannnonconservative_2d;
- * twin of legacy_f/pair_Monaghan_RiemannNonConservative_2D.f. */
+ * pair_monaghan_2d.  Called by
+ * celij_/self_bc_monaghan_riemannnonconservative_2d; twin of
+ * legacy_f/pair_Monaghan_RiemannNonConservative_2D.f. */
 #ifndef MSPH_PAIR_MONAGHAN_RIEMANNNONCONSERVATIVE_2D_H
 #define MSPH_PAIR_MONAGHAN_RIEMANNNONCONSERVATIVE_2D_H
 
@@ -60,9 +61,10 @@ static inline void riemann_nc_pressure(struct sph_state *s, int i, int j,
     s->az[j] = s->az[j] + (pa * g->li) * rj;
 }
 
-static inline void riemann_nc_continuity_energy(
-    struct sph_state *s, int i, int j, const struct riemann_nc_weights *g,
-    const struct riemann_state *a)
+static inline void
+riemann_nc_continuity_energy(struct sph_state *s, int i, int j,
+                             const struct riemann_nc_weights *g,
+                             const struct riemann_state *a)
 {
     float di = ((a->u - s->up[j]) * g->ki) + ((a->w - s->wp[j]) * g->li);
     float dj = ((a->u - s->up[i]) * g->kj) + ((a->w - s->wp[i]) * g->lj);
@@ -74,16 +76,18 @@ static inline void riemann_nc_continuity_energy(
 }
 
 static inline __attribute__((always_inline)) void
-pair_monaghan_riemannnonconservative_2d(struct sph_state *s, struct sph_visit_acc *acc,
-                            int i, int j, xz_t drx, xz_t drz, float rr2)
+pair_monaghan_riemannnonconservative_2d(struct sph_state *s,
+                                        struct sph_visit_acc *acc,
+                                        struct sph_combo c, int i, int j,
+                                        xz_t drx, xz_t drz, float rr2)
 {
     int nb = s->ii->nb;
     if (!(i > nb && j > nb)) {
-        pair_monaghan_2d(s, acc, i, j, drx, drz, rr2);
+        pair_monaghan_2d(s, acc, c, i, j, drx, drz, rr2);
         return;
     }
     struct sph_pair q;
-    (void)pair_prepare(s, &q, i, j, drx, drz, rr2, SPH_KERCOR_NONE);
+    (void)pair_prepare(s, &q, i, j, drx, drz, rr2, c);
     pair_monitor(acc, &q);
     struct riemann_state a;
     /* status 1 only with NaN states: the visit records the error
@@ -96,7 +100,7 @@ pair_monaghan_riemannnonconservative_2d(struct sph_state *s, struct sph_visit_ac
     pair_gradients_rho_e(s, &q);
     float termi, termj;
     q.visc = pair_visc(s, i, j);
-    viscosity_2d(s, &q, &termi, &termj);
+    viscosity_2d_of(c.viscos, c.kercor, s, &q, &termi, &termj);
     riemann_nc_continuity_energy(s, i, j, &g, &a);
     pair_xsph(s, &q);
     if (s->si->iSnapshot == 1 && s->ii->i_vort == 1)

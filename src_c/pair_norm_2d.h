@@ -11,11 +11,12 @@
 /* colour gradient: dc = c_j - c_i, n_i += V_j dc grad_i W, n_j += V_i dc
  * grad_i W */
 static inline void pair_norm_2d(struct sph_state *s, struct sph_visit_acc *acc,
-                                int i, int j, xz_t drx, xz_t drz, float rr2)
+                                struct sph_combo c, int i, int j, xz_t drx,
+                                xz_t drz, float rr2)
 {
     (void)acc;
     float frx, frz, wab;
-    kernel_2d(s, drx, drz, rr2, &frx, &frz, &wab);
+    kernel_2d_of(c.kernel, s, drx, drz, rr2, &frx, &frz, &wab);
     float dc = s->colour[j] - s->colour[i];
     s->anx[i] = s->anx[i] + s->pVol[j] * dc * frx;
     s->anz[i] = s->anz[i] + s->pVol[j] * dc * frz;

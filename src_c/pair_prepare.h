@@ -17,16 +17,19 @@
 #include "kernel_correction_kc_2d.h"
 #include "kernel_correction_kgc_2d.h"
 #include "pair_viscosity_2d.h"
+#include "sph_combo.h"
 #include "sph_pair.h"
 #include "sph_pass.h"
 #include "sph_state.h"
 
 /* fills q for the pair (i, j) at separation (drx, drz), rr2 with the
- * kernel correction kcor (enum sph_kercor); returns P */
+ * kernel c.kernel and the kernel correction c.kercor (sph_combo.h);
+ * returns P */
 static inline __attribute__((always_inline)) float
 pair_prepare(struct sph_state *s, struct sph_pair *q, int i, int j, xz_t drx,
-             xz_t drz, float rr2, int kcor)
+             xz_t drz, float rr2, struct sph_combo c)
 {
+    int kcor = c.kercor;
     q->i = i;
     q->j = j;
     q->drx = drx;
@@ -34,7 +37,7 @@ pair_prepare(struct sph_state *s, struct sph_pair *q, int i, int j, xz_t drx,
     q->rr2 = rr2;
     q->dux = s->up[i] - s->up[j];
     q->dwz = s->wp[i] - s->wp[j];
-    kernel_2d(s, drx, drz, rr2, &q->frx, &q->frz, &q->wab);
+    kernel_2d_of(c.kernel, s, drx, drz, rr2, &q->frx, &q->frz, &q->wab);
     /* (frxj, frzj) is set, and read (pair_gjx, the viscosity routines),
      * only under KGC */
     if (kcor == SPH_KERCOR_KC)

@@ -7,12 +7,13 @@
 #include "kernel_2d.h"
 
 static inline void pair_shepard_2d(struct sph_state *s,
-                                   struct sph_visit_acc *acc, int i, int j,
-                                   xz_t drx, xz_t drz, float rr2)
+                                   struct sph_visit_acc *acc,
+                                   struct sph_combo c, int i, int j, xz_t drx,
+                                   xz_t drz, float rr2)
 {
     (void)acc;
     float frx, frz, wab;
-    kernel_2d(s, drx, drz, rr2, &frx, &frz, &wab);
+    kernel_2d_of(c.kernel, s, drx, drz, rr2, &frx, &frz, &wab);
     s->sum_wab[i] = s->sum_wab[i] + wab * s->pVol[j];
     s->rhop_sum[i] = s->rhop_sum[i] + s->pm[j] * wab;
     s->sum_wab[j] = s->sum_wab[j] + wab * s->pVol[i];

@@ -9,24 +9,24 @@
 #include "cell_visit.h"
 #include "pair_dalrymple_floatingbodies_2d.h"
 
+static inline __attribute__((always_inline)) void
+visit(struct sph_state *s, struct sph_visit_acc *acc, const struct sph_cells *v,
+      struct sph_combo c)
+{
+    if (v->kind_p1 == 1)
+        visit_same_cell_boundary(s, acc, v->j1,
+                                 pair_dalrymple_floatingbodies_2d, c);
+    visit_same_cell(s, acc, v->j1, v->kind_p1, pair_dalrymple_floatingbodies_2d,
+                    c);
+}
+
 void self_bc_dalrymple_floatingbodies_2d(struct sph_state *s, int j1,
                                          int kind_p1, int ini_kind_p2)
 {
     (void)ini_kind_p2; /* the partners of a same-cell visit are fixed */
     struct sph_visit_acc acc = pair_visit_start();
-    /* the kernel correction selects the pair function (sph_pass.h; no KGC
-     * with floating bodies) */
-    if (s->ii->i_kernelcorrection == SPH_KERCOR_KC) {
-        if (kind_p1 == 1)
-            visit_same_cell_boundary(s, &acc, j1,
-                                     pair_dalrymple_floatingbodies_kc_2d);
-        visit_same_cell(s, &acc, j1, kind_p1,
-                        pair_dalrymple_floatingbodies_kc_2d);
-    } else {
-        if (kind_p1 == 1)
-            visit_same_cell_boundary(s, &acc, j1,
-                                     pair_dalrymple_floatingbodies_2d);
-        visit_same_cell(s, &acc, j1, kind_p1, pair_dalrymple_floatingbodies_2d);
-    }
+    struct sph_cells v = {.j1 = j1, .kind_p1 = kind_p1};
+    /* the loop compiled for the run's combination (sph_combo.h) */
+    sph_combo_forces(s, &acc, &v, visit, SPH_COMBO_KERCOR_NOKGC);
     pair_visit_end(s, &acc);
 }

@@ -8,11 +8,21 @@
 #include "cell_visit.h"
 #include "pair_monaghan_riemannconservative_2d.h"
 
+static inline __attribute__((always_inline)) void
+visit(struct sph_state *s, struct sph_visit_acc *acc, const struct sph_cells *v,
+      struct sph_combo c)
+{
+    visit_same_cell(s, acc, v->j1, v->kind_p1,
+                    pair_monaghan_riemannconservative_2d, c);
+}
+
 void self_bc_monaghan_riemannconservative_2d(struct sph_state *s, int j1,
-                                                int kind_p1, int ini_kind_p2)
+                                             int kind_p1, int ini_kind_p2)
 {
     (void)ini_kind_p2; /* the partner of a same-cell visit is fluid */
     struct sph_visit_acc acc = pair_visit_start();
-    visit_same_cell(s, &acc, j1, kind_p1, pair_monaghan_riemannconservative_2d);
+    struct sph_cells v = {.j1 = j1, .kind_p1 = kind_p1};
+    /* the loop compiled for the run's combination (sph_combo.h) */
+    sph_combo_forces(s, &acc, &v, visit, SPH_COMBO_KERCOR_NONE);
     pair_visit_end(s, &acc);
 }

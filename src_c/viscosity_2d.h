@@ -6,7 +6,33 @@
 
 #include "sph_pair.h"
 #include "sph_state.h"
+#include "viscosity_artificial_2d.h"
+#include "viscosity_laminar_2d.h"
+#include "viscosity_laminar_sps_2d.h"
 
+/* the viscosity of the id viscos (i_viscos's values, any other one
+ * laminar + SPS) with the kernel correction kcor, inlined: in the pair
+ * loops both are constants of each copy (sph_combo.h) */
+static inline __attribute__((always_inline)) void
+viscosity_2d_of(int viscos, int kcor, struct sph_state *s,
+                const struct sph_pair *q, float *termi, float *termj)
+{
+    switch (viscos) {
+    case 1:
+        viscosity_artificial_2d_inline(s, q, termi, termj, kcor);
+        break;
+    case 2:
+        viscosity_laminar_2d_inline(s, q, termi, termj, kcor);
+        break;
+    default:
+        viscosity_laminar_sps_2d_inline(s, q, termi, termj, kcor);
+        break;
+    }
+}
+
+/* the callable twin of viscosity_2D: the dispatch to the viscosity
+ * modules (extern functions, so that a hybrid build can take any of them
+ * from legacy_f) */
 void viscosity_2d(struct sph_state *s, const struct sph_pair *q, float *termi,
                   float *termj);
 

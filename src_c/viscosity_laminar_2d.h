@@ -4,6 +4,7 @@
 #define MSPH_VISCOSITY_LAMINAR_2D_H
 
 #include "sph_pair.h"
+#include "sph_pass.h"
 #include "sph_state.h"
 
 void viscosity_laminar_2d(struct sph_state *s, const struct sph_pair *q,
@@ -37,6 +38,21 @@ static inline void viscosity_laminar_apply(struct sph_state *s,
 static inline float viscosity_laminar_term(const struct sph_pair *q, float k)
 {
     return -(0.5f * k * (q->dux * q->dux + q->dwz * q->dwz));
+}
+
+/* the pair's laminar terms with the kernel correction kcor (enum
+ * sph_kercor: under KGC K_j with j's gradient, else K_j = K_i), inlined
+ * into the pair loops */
+static inline __attribute__((always_inline)) void
+viscosity_laminar_2d_inline(struct sph_state *s, const struct sph_pair *q,
+                            float *termi, float *termj, int kcor)
+{
+    int two = kcor == SPH_KERCOR_KGC;
+    float ki = viscosity_laminar_factor(s, q, q->frx, q->frz);
+    float kj = two ? viscosity_laminar_factor(s, q, q->frxj, q->frzj) : ki;
+    viscosity_laminar_apply(s, q, ki, kj);
+    *termi = viscosity_laminar_term(q, ki);
+    *termj = viscosity_laminar_term(q, kj);
 }
 
 #endif /* MSPH_VISCOSITY_LAMINAR_2D_H */

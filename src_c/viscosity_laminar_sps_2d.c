@@ -4,43 +4,9 @@
  * (riemann-and-corrections.md 3.2). */
 #include "viscosity_laminar_sps_2d.h"
 
-#include "sph_pass.h"
-
-#include "viscosity_laminar_2d.h"
-
-/* the pair's SPS and laminar terms; two = 0: one gradient, 1: j's own */
-static inline __attribute__((always_inline)) void
-laminar_sps(struct sph_state *s, const struct sph_pair *q, float *termi,
-            float *termj, int two)
-{
-    int i = q->i, j = q->j;
-    float gjx = two ? q->frxj : q->frx, gjz = two ? q->frzj : q->frz;
-    float taup_xx = s->tau_xx[i] + s->tau_xx[j];
-    float taup_xz = s->tau_xz[i] + s->tau_xz[j];
-    float taup_zz = s->tau_zz[i] + s->tau_zz[j];
-    float sps_x = taup_xx * q->frx + taup_xz * q->frz;
-    float sps_z = taup_xz * q->frx + taup_zz * q->frz;
-    float spsj_x = taup_xx * gjx + taup_xz * gjz;
-    float spsj_z = taup_xz * gjx + taup_zz * gjz;
-    s->ax[i] = s->ax[i] + s->pm[j] * sps_x;
-    s->az[i] = s->az[i] + s->pm[j] * sps_z;
-    s->ax[j] = s->ax[j] - s->pm[i] * spsj_x;
-    s->az[j] = s->az[j] - s->pm[i] * spsj_z;
-
-    float ki = viscosity_laminar_factor(s, q, q->frx, q->frz);
-    float kj = two ? viscosity_laminar_factor(s, q, gjx, gjz) : ki;
-    viscosity_laminar_apply(s, q, ki, kj);
-    *termi = viscosity_laminar_term(q, ki) -
-             0.5f * (q->dux * sps_x + q->dwz * sps_z);
-    *termj = viscosity_laminar_term(q, kj) -
-             0.5f * (q->dux * spsj_x + q->dwz * spsj_z);
-}
-
 void viscosity_laminar_sps_2d(struct sph_state *s, const struct sph_pair *q,
                               float *termi, float *termj)
 {
-    if (s->ii->i_kernelcorrection != SPH_KERCOR_KGC)
-        laminar_sps(s, q, termi, termj, 0);
-    else
-        laminar_sps(s, q, termi, termj, 1);
+    viscosity_laminar_sps_2d_inline(s, q, termi, termj,
+                                    s->ii->i_kernelcorrection);
 }

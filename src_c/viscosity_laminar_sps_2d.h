@@ -5,7 +5,40 @@
 #define MSPH_VISCOSITY_LAMINAR_SPS_2D_H
 
 #include "sph_pair.h"
+#include "sph_pass.h"
 #include "sph_state.h"
+#include "viscosity_laminar_2d.h"
+
+/* the pair's SPS and laminar terms with the kernel correction kcor (enum
+ * sph_kercor: under KGC j's with j's gradient), inlined into the pair
+ * loops */
+static inline __attribute__((always_inline)) void
+viscosity_laminar_sps_2d_inline(struct sph_state *s, const struct sph_pair *q,
+                                float *termi, float *termj, int kcor)
+{
+    int i = q->i, j = q->j;
+    int two = kcor == SPH_KERCOR_KGC;
+    float gjx = two ? q->frxj : q->frx, gjz = two ? q->frzj : q->frz;
+    float taup_xx = s->tau_xx[i] + s->tau_xx[j];
+    float taup_xz = s->tau_xz[i] + s->tau_xz[j];
+    float taup_zz = s->tau_zz[i] + s->tau_zz[j];
+    float sps_x = taup_xx * q->frx + taup_xz * q->frz;
+    float sps_z = taup_xz * q->frx + taup_zz * q->frz;
+    float spsj_x = taup_xx * gjx + taup_xz * gjz;
+    float spsj_z = taup_xz * gjx + taup_zz * gjz;
+    s->ax[i] = s->ax[i] + s->pm[j] * sps_x;
+    s->az[i] = s->az[i] + s->pm[j] * sps_z;
+    s->ax[j] = s->ax[j] - s->pm[i] * spsj_x;
+    s->az[j] = s->az[j] - s->pm[i] * spsj_z;
+
+    float ki = viscosity_laminar_factor(s, q, q->frx, q->frz);
+    float kj = two ? viscosity_laminar_factor(s, q, gjx, gjz) : ki;
+    viscosity_laminar_apply(s, q, ki, kj);
+    *termi = viscosity_laminar_term(q, ki) -
+             0.5f * (q->dux * sps_x + q->dwz * sps_z);
+    *termj = viscosity_laminar_term(q, kj) -
+             0.5f * (q->dux * spsj_x + q->dwz * spsj_z);
+}
 
 void viscosity_laminar_sps_2d(struct sph_state *s, const struct sph_pair *q,
                               float *termi, float *termj);

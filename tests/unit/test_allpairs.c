@@ -29,11 +29,13 @@ static int npairs, cap;
 static int *pi_, *pj_;
 static float *pr2;
 
-static void record(struct sph_state *s, struct sph_visit_acc *acc, int i, int j,
-                   xz_t drx, xz_t drz, float rr2)
+static void record(struct sph_state *s, struct sph_visit_acc *acc,
+                   struct sph_combo c, int i, int j, xz_t drx, xz_t drz,
+                   float rr2)
 {
     (void)s;
     (void)acc;
+    (void)c;
     (void)drx;
     (void)drz;
     if (npairs == cap) {
@@ -54,7 +56,8 @@ void celij_2d(struct sph_state *s, int iwhat, int j1, int j2, int kind_p1,
 {
     (void)iwhat;
     struct sph_visit_acc acc = {0};
-    visit_neighbour_cells(s, &acc, j1, j2, kind_p1, ini_kind_p2, lx2, record);
+    visit_neighbour_cells(s, &acc, j1, j2, kind_p1, ini_kind_p2, lx2, record,
+                          sph_combo_of_run(s));
 }
 
 void self_2d(struct sph_state *s, int iwhat, int j1, int kind_p1,
@@ -63,7 +66,7 @@ void self_2d(struct sph_state *s, int iwhat, int j1, int kind_p1,
     (void)iwhat;
     (void)ini_kind_p2;
     struct sph_visit_acc acc = {0};
-    visit_same_cell(s, &acc, j1, kind_p1, record);
+    visit_same_cell(s, &acc, j1, kind_p1, record, sph_combo_of_run(s));
 }
 
 static int cmp_pair(const void *a, const void *b)

@@ -91,7 +91,8 @@ static struct contrib eval(struct sph_state *s, sph_pair_fn f, int i, int j,
     struct scalars before = scalars_of(s);
     struct sph_visit_acc acc = {.visc_dt = -INFINITY};
     xz_t drx = s->xp[a] - s->xp[b], drz = s->zp[a] - s->zp[b];
-    f(s, &acc, a, b, drx, drz, (float)(drx * drx + drz * drz));
+    f(s, &acc, sph_combo_of_run(s), a, b, drx, drz,
+      (float)(drx * drx + drz * drz));
     struct scalars after = scalars_of(s);
     if (memcmp(&before, &after, sizeof before) != 0)
         (*shared_changed)++;
