@@ -135,8 +135,9 @@ $(BUILD)/src_c/msph.o: src_c/msph.c | $(DEPS)
 # The solver modules are compiled with link-time optimisation information
 # as well as ordinary code (fat LTO objects): hybrid builds link the
 # ordinary code module by module; msph optimises each kind's modules
-# together (sc_lto below), which inlines the kernels and viscosities into
-# the pair loops.  LTO does not change the floating-point arithmetic.
+# together (sc_lto below).  The kernels and viscosities are inlined into
+# the pair loops by src_c/sph_combo.h, not by LTO.  LTO does not change the
+# floating-point arithmetic.
 LTOFLAGS := -flto=auto -ffat-lto-objects
 define xz_rules
 $(BUILD)/src_c/xz$(1)/%.o: src_c/%.c | $(DEPS)

@@ -14,9 +14,9 @@
  * boundary particle with beta of its phase) and cohesion (fluid pair of
  * one phase, gamma); the factor (beta m A)/r in single, then times the
  * separation */
-static inline void pair_coh_2d(struct sph_state *s, struct sph_visit_acc *acc,
-                               struct sph_combo combo, int i, int j, xz_t drx,
-                               xz_t drz, float rr2)
+static inline __attribute__((always_inline)) void
+pair_coh_2d(struct sph_state *s, struct sph_visit_acc *acc,
+            struct sph_combo combo, int i, int j, xz_t drx, xz_t drz, float rr2)
 {
     (void)acc;
     (void)combo; /* no run choice here */

@@ -9,9 +9,9 @@
 #include "kernel_2d.h"
 
 /* colour: c_i += V_j W when j is in the coloured phase, and vice versa */
-static inline void pair_colour_2d(struct sph_state *s,
-                                  struct sph_visit_acc *acc, struct sph_combo c,
-                                  int i, int j, xz_t drx, xz_t drz, float rr2)
+static inline __attribute__((always_inline)) void
+pair_colour_2d(struct sph_state *s, struct sph_visit_acc *acc,
+               struct sph_combo c, int i, int j, xz_t drx, xz_t drz, float rr2)
 {
     (void)acc;
     float frx, frz, wab;

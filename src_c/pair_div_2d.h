@@ -10,9 +10,9 @@
 
 /* curvature sums of a pair of interface particles: dn = n^_j - n^_i,
  * num += V (dn.grad_i W), den += V W on both sides */
-static inline void pair_div_2d(struct sph_state *s, struct sph_visit_acc *acc,
-                               struct sph_combo c, int i, int j, xz_t drx,
-                               xz_t drz, float rr2)
+static inline __attribute__((always_inline)) void
+pair_div_2d(struct sph_state *s, struct sph_visit_acc *acc, struct sph_combo c,
+            int i, int j, xz_t drx, xz_t drz, float rr2)
 {
     (void)acc;
     if (s->i_interface[i] != 1 || s->i_interface[j] != 1)

@@ -15,9 +15,9 @@ static inline float kgc_sub(float m, float g, xz_t dx)
     return (float)(m - g * dx);
 }
 
-static inline void pair_kgc_2d(struct sph_state *s, struct sph_visit_acc *acc,
-                               struct sph_combo c, int i, int j, xz_t drx,
-                               xz_t drz, float rr2)
+static inline __attribute__((always_inline)) void
+pair_kgc_2d(struct sph_state *s, struct sph_visit_acc *acc, struct sph_combo c,
+            int i, int j, xz_t drx, xz_t drz, float rr2)
 {
     (void)acc;
     float frx, frz, wab;

@@ -9,10 +9,10 @@
 #include "cell_visit.h"
 #include "kernel_2d.h"
 
-static inline void pair_mls_moments_2d(struct sph_state *s,
-                                       struct sph_visit_acc *acc,
-                                       struct sph_combo c, int i, int j,
-                                       xz_t drx, xz_t drz, float rr2)
+static inline __attribute__((always_inline)) void
+pair_mls_moments_2d(struct sph_state *s, struct sph_visit_acc *acc,
+                    struct sph_combo c, int i, int j, xz_t drx, xz_t drz,
+                    float rr2)
 {
     (void)acc;
     float frx, frz, wab;
@@ -33,10 +33,10 @@ static inline void pair_mls_moments_2d(struct sph_state *s,
     aj[5] = (float)(aj[5] + drz * drz * wab * vi);
 }
 
-static inline void pair_mls_density_2d(struct sph_state *s,
-                                       struct sph_visit_acc *acc,
-                                       struct sph_combo c, int i, int j,
-                                       xz_t drx, xz_t drz, float rr2)
+static inline __attribute__((always_inline)) void
+pair_mls_density_2d(struct sph_state *s, struct sph_visit_acc *acc,
+                    struct sph_combo c, int i, int j, xz_t drx, xz_t drz,
+                    float rr2)
 {
     (void)acc;
     float frx, frz, wab;

@@ -10,9 +10,9 @@
 
 /* colour gradient: dc = c_j - c_i, n_i += V_j dc grad_i W, n_j += V_i dc
  * grad_i W */
-static inline void pair_norm_2d(struct sph_state *s, struct sph_visit_acc *acc,
-                                struct sph_combo c, int i, int j, xz_t drx,
-                                xz_t drz, float rr2)
+static inline __attribute__((always_inline)) void
+pair_norm_2d(struct sph_state *s, struct sph_visit_acc *acc, struct sph_combo c,
+             int i, int j, xz_t drx, xz_t drz, float rr2)
 {
     (void)acc;
     float frx, frz, wab;

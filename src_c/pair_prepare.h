@@ -117,8 +117,8 @@ static inline float pair_gjz(const struct sph_pair *q, int kcor)
 
 /* the velocity-gradient sums of the pair (algorithm.md 5.8, 17.6); only
  * the SPS model reads them */
-static inline void pair_gradients(struct sph_state *s, const struct sph_pair *q,
-                                  int kcor)
+static inline __attribute__((always_inline)) void
+pair_gradients(struct sph_state *s, const struct sph_pair *q, int kcor)
 {
     int i = q->i, j = q->j;
     float gx = s->pVol[j] * q->frx;

@@ -6,10 +6,9 @@
 #include "cell_visit.h"
 #include "kernel_2d.h"
 
-static inline void pair_shepard_2d(struct sph_state *s,
-                                   struct sph_visit_acc *acc,
-                                   struct sph_combo c, int i, int j, xz_t drx,
-                                   xz_t drz, float rr2)
+static inline __attribute__((always_inline)) void
+pair_shepard_2d(struct sph_state *s, struct sph_visit_acc *acc,
+                struct sph_combo c, int i, int j, xz_t drx, xz_t drz, float rr2)
 {
     (void)acc;
     float frx, frz, wab;

@@ -14,18 +14,18 @@ void viscosity_laminar_2d(struct sph_state *s, const struct sph_pair *q,
  * the XZ kind, stored once in single), shared with viscosity_laminar_sps_2d;
  * K_i with (frx, frz), K_j with (frxj, frzj) (riemann-and-corrections.md
  * 3.2) */
-static inline float viscosity_laminar_factor(const struct sph_state *s,
-                                             const struct sph_pair *q, float gx,
-                                             float gz)
+static inline __attribute__((always_inline)) float
+viscosity_laminar_factor(const struct sph_state *s, const struct sph_pair *q,
+                         float gx, float gz)
 {
     return (float)(2.0f * q->visc * q->robar *
                    ((q->drx * gx + q->drz * gz) / (q->rr2 + s->cr->eta2)));
 }
 
 /* adds the laminar accelerations of factors ki, kj to i and j */
-static inline void viscosity_laminar_apply(struct sph_state *s,
-                                           const struct sph_pair *q, float ki,
-                                           float kj)
+static inline __attribute__((always_inline)) void
+viscosity_laminar_apply(struct sph_state *s, const struct sph_pair *q, float ki,
+                        float kj)
 {
     int i = q->i, j = q->j;
     s->ax[i] = s->ax[i] + s->pm[j] * ki * q->dux;
