@@ -37,9 +37,9 @@ struct sph_cells {
 struct sph_visit_acc;
 
 /* the kernel corrections a visit is compiled for: every one, or those the
- * start-up checks allow with it (floating bodies refuse KGC,
- * read_bodies_2d; the Riemann solvers every correction, check_riemann_2d);
- * a run's correction outside the set (refused before any visit) would get
+ * start-up checks allow with it (read_bodies_2d refuses KGC with floating
+ * bodies, check_riemann_2d every correction with a Riemann solver); a
+ * run's correction outside the set (refused before any visit) would get
  * the copy without correction */
 enum sph_combo_kercors {
     SPH_COMBO_KERCOR_ALL,   /* none, KC, KGC */
