@@ -4,6 +4,7 @@
 #define MSPH_VISCOSITY_LAMINAR_2D_H
 
 #include "sph_pair.h"
+#include "sph_pass.h"
 #include "sph_state.h"
 
 void viscosity_laminar_2d(struct sph_state *s, const struct sph_pair *q,
@@ -13,18 +14,18 @@ void viscosity_laminar_2d(struct sph_state *s, const struct sph_pair *q,
  * the XZ kind, stored once in single), shared with viscosity_laminar_sps_2d;
  * K_i with (frx, frz), K_j with (frxj, frzj) (riemann-and-corrections.md
  * 3.2) */
-static inline float viscosity_laminar_factor(const struct sph_state *s,
-                                             const struct sph_pair *q, float gx,
-                                             float gz)
+static inline __attribute__((always_inline)) float
+viscosity_laminar_factor(const struct sph_state *s, const struct sph_pair *q,
+                         float gx, float gz)
 {
     return (float)(2.0f * q->visc * q->robar *
                    ((q->drx * gx + q->drz * gz) / (q->rr2 + s->cr->eta2)));
 }
 
 /* adds the laminar accelerations of factors ki, kj to i and j */
-static inline void viscosity_laminar_apply(struct sph_state *s,
-                                           const struct sph_pair *q, float ki,
-                                           float kj)
+static inline __attribute__((always_inline)) void
+viscosity_laminar_apply(struct sph_state *s, const struct sph_pair *q, float ki,
+                        float kj)
 {
     int i = q->i, j = q->j;
     s->ax[i] = s->ax[i] + s->pm[j] * ki * q->dux;
@@ -37,6 +38,21 @@ static inline void viscosity_laminar_apply(struct sph_state *s,
 static inline float viscosity_laminar_term(const struct sph_pair *q, float k)
 {
     return -(0.5f * k * (q->dux * q->dux + q->dwz * q->dwz));
+}
+
+/* the pair's laminar terms with the kernel correction kcor (enum
+ * sph_kercor: under KGC K_j with j's gradient, else K_j = K_i), inlined
+ * into the pair loops */
+static inline __attribute__((always_inline)) void
+viscosity_laminar_2d_inline(struct sph_state *s, const struct sph_pair *q,
+                            float *termi, float *termj, int kcor)
+{
+    int two = kcor == SPH_KERCOR_KGC;
+    float ki = viscosity_laminar_factor(s, q, q->frx, q->frz);
+    float kj = two ? viscosity_laminar_factor(s, q, q->frxj, q->frzj) : ki;
+    viscosity_laminar_apply(s, q, ki, kj);
+    *termi = viscosity_laminar_term(q, ki);
+    *termj = viscosity_laminar_term(q, kj);
 }
 
 #endif /* MSPH_VISCOSITY_LAMINAR_2D_H */

@@ -47,6 +47,8 @@ struct sph_state {
                        do not keep the bits (docs/performance.md) */
     msph_error err; /* the error of the last failing call */
     struct sph_scalars *own; /* msph: storage of the scalar blocks */
+    void *arrays; /* msph: the one allocation holding every particle-sized
+                     array (sph_state.c); NULL in a hybrid build */
 };
 
 /* number of particles of kind (1 boundary, 2 fluid) in cell c */
