@@ -11,7 +11,9 @@
  * cells of row z are touched by the visits of rows z-1 and z only, row
  * z-1's coming first.  The threads take whole rows in increasing order;
  * before the visits of cell (x, z) a thread waits until row z-1 is done
- * up to cell x+2 (the last of row z-1 that touches (x, z) or (x+1, z)).
+ * up to cell x+2 (the last of row z-1 that touches (x, z) or (x+1, z));
+ * it does so for a block of cells at a time (WAVE_BLOCK: waiting for more
+ * than needed is safe, and fewer waits cost less).
  * The visits of a row stay in the row's order on one thread, and the
  * visits of row z-1 that touch a cell all come before row z's: each
  * particle gets its terms in the serial order (a wavefront over the
@@ -39,8 +41,9 @@
 #include "sph_pass.h"
 
 /* busy checks before a waiting thread yields its core, and as many again
- * before it sleeps */
-enum { WAIT_SPINS = 200 };
+ * before it sleeps; the cells of a row a thread visits between two looks
+ * at the row before (fewer looks, a longer lag between the rows) */
+enum { WAIT_SPINS = 200, WAVE_BLOCK = 8 };
 
 /* waits until row_done >= need: spinning first (the row ahead is usually
  * a few cells from done), then yielding the core, then sleeping 20 us at a
@@ -78,11 +81,16 @@ static void pass_threads(struct sph_state *s, int iwhat, int kind_p1,
             int lz = atomic_fetch_add(&next_row, 1);
             if (lz > ncz)
                 break;
-            for (int lx = 1; lx <= ncx; lx++) {
-                wait_row(&row_done[lz - 1], lx + 2 < ncx ? lx + 2 : ncx);
-                if (*sph_nc(&ts, lx + (lz - 1) * ncx, kind_p1) > 0)
-                    cell_pairs_cell(&ts, iwhat, lx, lz, kind_p1, ini_kind_p2);
-                atomic_store_explicit(&row_done[lz], lx, memory_order_release);
+            /* a block of cells at a time: one wait (for the block's last
+             * cell + 2) and one release per block */
+            for (int bx = 1; bx <= ncx; bx += WAVE_BLOCK) {
+                int ex = bx + WAVE_BLOCK - 1 < ncx ? bx + WAVE_BLOCK - 1 : ncx;
+                wait_row(&row_done[lz - 1], ex + 2 < ncx ? ex + 2 : ncx);
+                for (int lx = bx; lx <= ex; lx++)
+                    if (*sph_nc(&ts, lx + (lz - 1) * ncx, kind_p1) > 0)
+                        cell_pairs_cell(&ts, iwhat, lx, lz, kind_p1,
+                                        ini_kind_p2);
+                atomic_store_explicit(&row_done[lz], ex, memory_order_release);
             }
         }
 #pragma omp barrier
