@@ -161,10 +161,11 @@ endef
 $(eval $(call xz_rules,4))
 $(eval $(call xz_rules,8))
 
-# the threads of the pair visits (cell_pairs_threads_2d.c) are OpenMP; the
+# the threads of the pair visits (cell_pairs_threads_2d.c) and of the fast
+# mode's gather force pass (forces_gather_2d.c) are OpenMP; the
 # relocatable links below (-r) must not get -fopenmp, which would copy
 # libgomp into them
-$(BUILD)/src_c/xz4/cell_pairs_threads_2d.o $(BUILD)/src_c/xz8/cell_pairs_threads_2d.o: CFLAGS += $(OMPFLAGS)
+$(foreach k,4 8,$(BUILD)/src_c/xz$(k)/cell_pairs_threads_2d.o $(BUILD)/src_c/xz$(k)/forces_gather_2d.o): CFLAGS += $(OMPFLAGS)
 
 # one kind's solver modules optimised together into one ordinary object
 $(BUILD)/src_c/lto_xz%.o: $(SC_NAMES:%=$(BUILD)/src_c/xz$$*/%.o) $(BUILD)/src_c/state/xz$$*/sph_state.o
@@ -222,7 +223,7 @@ BIND_GEN_C  := $(patsubst %,$(BUILD)/compat/bind/gen/%.c,$(filter-out $(BIND_MAN
 bind_obj     = $(foreach m,$(MODULES),$(BUILD)/compat/bind/$(if $(filter $(m),$(BIND_MANUAL)),manual,gen)/xz$(1)/$(m).o)
 hy_fortran  = $(foreach p,$(LF_PAIRS),$(if $(filter $(lastword $(subst :, ,$(p))),$(PORTED)),,$(BUILD)/legacy_f/xz$(1)/$(firstword $(subst :, ,$(p))).o))
 hy_obj      = $(call hy_fortran,$(1)) $(PORTED:%=$(BUILD)/src_c/xz$(1)/%.o) \
-              $(if $(filter cell_pairs_2d,$(PORTED)),$(BUILD)/src_c/xz$(1)/cell_pairs_threads_2d.o) \
+              $(if $(filter cell_pairs_2d,$(PORTED)),$(BUILD)/src_c/xz$(1)/cell_pairs_threads_2d.o $(BUILD)/src_c/xz$(1)/forces_gather_2d.o) \
               $(call bind_obj,$(1)) \
               $(BUILD)/compat/bind/xz$(1)/common_state.o $(BUILD)/src_c/state/xz$(1)/sph_state.o
 

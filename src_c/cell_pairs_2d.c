@@ -11,11 +11,17 @@
 #include "ac_periodic_2d.h"
 #include "cell_pairs_cell.h"
 #include "cell_pairs_threads_2d.h"
+#include "forces_gather_2d.h"
 #include "self_2d.h"
 #include "sph_pass.h"
 
 void cell_pairs_2d(struct sph_state *s, int iwhat)
 {
+    /* msph --fast: the force pass in gather form where the run's options
+     * allow it (forces_gather_2d.h); else the visits below */
+    if (s->fast && iwhat == SPH_PASS_FORCES && forces_gather_supported(s) &&
+        forces_gather_2d(s) == MSPH_OK)
+        return;
     /* msph --threads N: the same visits, N threads (cell_pairs_threads_2d.h) */
     if (s->threads > 1 && cell_pairs_threads_2d(s, iwhat) == MSPH_OK)
         return;

@@ -1,0 +1,447 @@
+/* forces_gather_2d.c -- the force pass of the fast mode in gather form
+ * (forces_gather_2d.h; the physics of spec algorithm.md 5.4, 5.5, 17.2,
+ * 17.5 steps 1-14, 17.7 with dynamic boundaries, IBC = 2).
+ *
+ * Each evaluation copies what the pairs read into structure-of-arrays
+ * order by cell (cell 1..nct, in a cell its boundary list, then its
+ * fluid list: the lists of divide_2d), so that the three cells of a row
+ * of the 3x3 block around a cell are one contiguous range.  Every
+ * particle i then sums, over those ranges, its own side of each pair
+ * (i, j) the legacy visits (fluid-fluid and boundary-fluid pairs with
+ * 1e-18 < r^2 < 4h^2; spec 5.2): with dx = x_i - x_j and du = u_i - u_j
+ * each term of 17.5 for j is the term for i with i and j exchanged, so
+ * one formula serves both sides and every pair is computed twice, once
+ * for each particle.  The j loop has no scattered writes and runs in
+ * single-precision SIMD lanes (masked by the pair conditions); the cells
+ * are shared among the threads, and each particle's sum is formed by one
+ * thread in a fixed order, so the bytes do not depend on the thread
+ * count.  The arithmetic is reordered (the pressure and artificial
+ * viscosity terms combined, products with reciprocals, FMA), which the
+ * rounding envelope judges (docs/performance.md). */
+#include "forces_gather_2d.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <omp.h>
+
+#include "sph_pass.h"
+
+/* the kernels (i_kernel) and viscosities (i_viscos) implemented here */
+enum { GK_GAUSSIAN = 1, GK_QUADRATIC = 2, GK_CUBIC = 3, GK_WENDLAND = 5 };
+enum { GV_ARTIFICIAL = 1, GV_LAMINAR = 2 };
+/* the pair conditions of the legacy visits (cell_visit.h) */
+static const float GATHER_RR2_MIN = 1.e-18f;
+/* the SoA arrays start at this alignment, so that the vector loops'
+ * split into lanes depends on the indices only (the same bytes run after
+ * run) */
+enum { GATHER_ALIGN = 64 };
+/* the j loop's lanes (a multiple of the widest vector's floats) */
+enum { GATHER_LANES = 16 };
+/* the position of the padding particles: out of reach of every particle */
+static const xz_t GATHER_FAR = (xz_t)1.e15;
+
+/* per-particle copies of what the pairs read */
+struct gather_arrays {
+    xz_t *x, *z;
+    float *u, *w, *rho, *cs, *pr, *pm;
+    float *rt; /* tensile R = 0.01 p/rho^2 (p > 0) or 0.2 |p/rho^2|; 0 when off */
+    float *fl; /* 1 fluid, 0 boundary */
+};
+
+/* the particles of the cell lists in cell order */
+struct gather_soa {
+    struct gather_arrays a;
+    int *idx;    /* sorted index -> particle index */
+    int *cstart; /* cell c holds cstart[c] .. cstart[c + 1] - 1 */
+};
+
+/* the constants of the pair terms */
+struct gather_par {
+    float oh, fourh2, hh, eta2, h, od_w, visc;
+    float a2, a24, c1, c2, d1, b1, e1, f1, awen, bwen;
+};
+
+/* what the cell loop needs; blk[t]: thread t's copy of the 3x3 block of
+ * cells around the cell it works on, room for blk_cap particles */
+struct gather_ctx {
+    struct gather_soa g;
+    struct gather_par k;
+    int ncx, ncz;
+    struct gather_arrays *blk;
+    int blk_cap;
+    float *ax, *az, *ar, *ae, *xc, *zc;
+};
+
+int forces_gather_supported(const struct sph_state *s)
+{
+    /* MSPH_FAST_GATHER=0 keeps the generic visits (tests compare the two) */
+    const char *env = getenv("MSPH_FAST_GATHER");
+    if (env != NULL && strcmp(env, "0") == 0)
+        return 0;
+    const struct sph_indat_i *ii = s->ii;
+    int k = ii->i_kernel;
+    int snapshot_vort = s->si->iSnapshot == 1 && ii->i_vort == 1;
+    return ii->IBC == 2 && s->fi->num_FB == 0 &&
+           ii->i_kernelcorrection == SPH_KERCOR_NONE &&
+           ii->iRiemannSolver == 0 &&
+           (ii->i_viscos == GV_ARTIFICIAL || ii->i_viscos == GV_LAMINAR) &&
+           (k == GK_GAUSSIAN || k == GK_QUADRATIC || k == GK_CUBIC ||
+            k == GK_WENDLAND) &&
+           ii->i_periodicOBs[0] != 1 && s->mi->i_visc_phases != 1 &&
+           !snapshot_vort;
+}
+
+/* kernel W and F = (1/r) dW/dr at r^2 = rr2 (spec 3, 17.2; reordered:
+ * q = r (1/h), one reciprocal of r) */
+static inline __attribute__((always_inline)) void
+gather_kernel(const struct gather_par *k, int kernel, float rr2, float *fac,
+              float *wab)
+{
+    float rad = sqrtf(rr2);
+    float orad = 1.0f / rad;
+    float qq = rad * k->oh;
+    if (kernel == GK_WENDLAND) {
+        float t = 1.0f - 0.5f * qq;
+        float t3 = t * t * t;
+        *wab = k->awen * (2.0f * qq + 1.0f) * (t3 * t);
+        *fac = k->bwen * qq * t3 * orad;
+    } else if (kernel == GK_CUBIC) {
+        float tmq = 2.0f - qq;
+        float tm2 = tmq * tmq;
+        float q2 = qq * qq;
+        float q3 = q2 * qq;
+        int outer = rr2 > k->hh;
+        *wab = outer ? k->a24 * tm2 * tmq
+                     : k->a2 * (1.0f - 1.5f * q2 + 0.75f * q3);
+        *fac = (outer ? k->c2 * tm2 : k->c1 * qq + k->d1 * q2) * orad;
+    } else if (kernel == GK_QUADRATIC) {
+        *wab = k->b1 * (0.25f * qq * qq - qq + 1.0f);
+        *fac = k->e1 * (0.5f * qq - 1.0f) * orad;
+    } else {
+        float ex = expf(-(qq * qq));
+        *wab = k->a2 * ex;
+        *fac = k->f1 * qq * ex * orad;
+    }
+}
+
+/* i's sums over its pairs; vmax: the viscous monitor's maximum */
+struct gather_sums {
+    float ax, az, ar, ae, xc, zc, vmax;
+};
+
+/* particle i's side of its pairs with the n particles of b (n a multiple
+ * of GATHER_LANES; spec 17.5 steps 1-14, 17.7): every term carries m_j,
+ * which the mask zeroes for the pairs the legacy does not visit */
+static inline __attribute__((always_inline)) struct gather_sums
+gather_particle(const struct gather_ctx *x, const struct gather_arrays *b,
+                int n, int kernel, int visc, const struct gather_arrays *g,
+                int i)
+{
+    const struct gather_par *k = &x->k;
+    const xz_t *restrict px = b->x, *restrict pz = b->z;
+    const float *restrict pu = b->u, *restrict pw = b->w, *restrict prho = b->rho,
+                *restrict pcs = b->cs, *restrict ppr = b->pr,
+                *restrict ppm = b->pm, *restrict prt = b->rt,
+                *restrict pfl = b->fl;
+    xz_t xi = g->x[i], zi = g->z[i];
+    float ui = g->u[i], wi = g->w[i], rhoi = g->rho[i], csi = g->cs[i];
+    float pri = g->pr[i], rti = g->rt[i], fli = g->fl[i];
+    float fourh2 = k->fourh2, hh = k->hh, eta2 = k->eta2, odw = k->od_w;
+    float hv = k->h, visc_c = k->visc;
+    float ax = 0.0f, az = 0.0f, ar = 0.0f, ae = 0.0f, xc = 0.0f, zc = 0.0f;
+    float vm = -INFINITY;
+#pragma omp simd reduction(+ : ax, az, ar, ae, xc, zc) reduction(max : vm)
+    for (int j = 0; j < n; j++) {
+        xz_t dxx = xi - px[j], dzx = zi - pz[j];
+        float rr2 = (float)(dxx * dxx + dzx * dzx);
+        float drx = (float)dxx, drz = (float)dzx;
+        int ok = (rr2 < fourh2) & (rr2 > GATHER_RR2_MIN) &
+                 (fli + pfl[j] > 0.5f);
+        float mj = ok ? ppm[j] : 0.0f;
+        /* a harmless separation for the lanes that are not pairs */
+        float r2 = ok ? rr2 : hh;
+        float fac, wab;
+        gather_kernel(k, kernel, r2, &fac, &wab);
+        float frx = fac * drx, frz = fac * drz;
+        float dux = ui - pu[j], dwz = wi - pw[j];
+        float robar = 2.0f / (rhoi + prho[j]);
+        float dot = drx * dux + drz * dwz;
+        float ore = 1.0f / (r2 + eta2);
+        float vdt = ok ? dot * ore : -INFINITY;
+        vm = vm > vdt ? vm : vdt;
+        float fw = wab * odw;
+        fw = fw * fw;
+        fw = fw * fw;
+        float pmp = pri + ppr[j] + (rti + prt[j]) * fw;
+        float dvgw = dux * frx + dwz * frz;
+        float term;
+        if (visc == GV_ARTIFICIAL) {
+            /* Pi = -(alpha cbar mu)/rhobar with 1/rhobar = robar */
+            float cbar = 0.5f * (csi + pcs[j]);
+            float amu = hv * dot * ore;
+            float piv = dot <= 0.0f ? -(visc_c * cbar * amu * robar) : 0.0f;
+            float fp = pmp + piv;
+            term = 0.5f * piv * dvgw;
+            ax -= mj * fp * frx;
+            az -= mj * fp * frz;
+        } else {
+            float kl = 2.0f * visc_c * robar * ((drx * frx + drz * frz) * ore);
+            term = -(0.5f * kl * (dux * dux + dwz * dwz));
+            ax += mj * (kl * dux - pmp * frx);
+            az += mj * (kl * dwz - pmp * frz);
+        }
+        ae += mj * (0.5f * pmp * dvgw + term);
+        ar += mj * dvgw;
+        float sx = mj * wab * robar;
+        xc -= dux * sx;
+        zc -= dwz * sx;
+    }
+    struct gather_sums r = {ax, az, ar, ae, xc, zc, vm};
+    return r;
+}
+
+/* element d of b := element j of the sorted arrays */
+static inline void gather_copy(struct gather_arrays *b, int d,
+                               const struct gather_arrays *g, int j)
+{
+    b->x[d] = g->x[j];
+    b->z[d] = g->z[j];
+    b->u[d] = g->u[j];
+    b->w[d] = g->w[j];
+    b->rho[d] = g->rho[j];
+    b->cs[d] = g->cs[j];
+    b->pr[d] = g->pr[j];
+    b->pm[d] = g->pm[j];
+    b->rt[d] = g->rt[j];
+    b->fl[d] = g->fl[j];
+}
+
+/* element d of b: a boundary particle of no mass, far from everything
+ * (the padding of the last lanes) */
+static inline void gather_pad(struct gather_arrays *b, int d)
+{
+    b->x[d] = GATHER_FAR;
+    b->z[d] = GATHER_FAR;
+    b->u[d] = b->w[d] = 0.0f;
+    b->rho[d] = 1.0f;
+    b->cs[d] = b->pr[d] = b->pm[d] = b->rt[d] = b->fl[d] = 0.0f;
+}
+
+/* the 3x3 block of cells around cell c into b, rows bottom first, each
+ * row's three cells one range of the sorted arrays; padded to a multiple
+ * of GATHER_LANES; returns the padded count */
+static int gather_block(const struct gather_ctx *x, int c,
+                        struct gather_arrays *b)
+{
+    const struct gather_soa *g = &x->g;
+    int ncx = x->ncx, ncz = x->ncz;
+    int lx = (c - 1) % ncx + 1, lz = (c - 1) / ncx + 1;
+    int clo = lx > 1 ? -1 : 0, chi = lx < ncx ? 1 : 0;
+    int n = 0;
+    for (int dz = -1; dz <= 1; dz++) {
+        if (lz + dz < 1 || lz + dz > ncz)
+            continue;
+        int cc = c + dz * ncx;
+        for (int j = g->cstart[cc + clo]; j < g->cstart[cc + chi + 1]; j++)
+            gather_copy(b, n++, &g->a, j);
+    }
+    for (; n % GATHER_LANES != 0; n++)
+        gather_pad(b, n);
+    return n;
+}
+
+/* the particles of cell c, with b thread's block */
+static inline __attribute__((always_inline)) void
+gather_cell_body(const struct gather_ctx *x, int c, int kernel, int visc,
+                 struct gather_arrays *b, float *vmax)
+{
+    const struct gather_soa *g = &x->g;
+    int n = gather_block(x, c, b);
+    for (int i = g->cstart[c]; i < g->cstart[c + 1]; i++) {
+        struct gather_sums r = gather_particle(x, b, n, kernel, visc, &g->a, i);
+        int p = g->idx[i];
+        x->ax[p] += r.ax;
+        x->az[p] += r.az;
+        x->ar[p] += r.ar;
+        x->ae[p] += r.ae;
+        x->xc[p] += r.xc;
+        x->zc[p] += r.zc;
+        *vmax = r.vmax > *vmax ? r.vmax : *vmax;
+    }
+}
+
+/* cell c with the copy of the loop compiled for the run's kernel and
+ * viscosity, b the thread's block */
+static void gather_cell(const struct gather_ctx *x, int kernel, int visc,
+                        int c, struct gather_arrays *b, float *vmax)
+{
+    int art = visc == GV_ARTIFICIAL;
+    switch (kernel) {
+    case GK_WENDLAND:
+        art ? gather_cell_body(x, c, GK_WENDLAND, GV_ARTIFICIAL, b, vmax)
+            : gather_cell_body(x, c, GK_WENDLAND, GV_LAMINAR, b, vmax);
+        break;
+    case GK_CUBIC:
+        art ? gather_cell_body(x, c, GK_CUBIC, GV_ARTIFICIAL, b, vmax)
+            : gather_cell_body(x, c, GK_CUBIC, GV_LAMINAR, b, vmax);
+        break;
+    case GK_QUADRATIC:
+        art ? gather_cell_body(x, c, GK_QUADRATIC, GV_ARTIFICIAL, b, vmax)
+            : gather_cell_body(x, c, GK_QUADRATIC, GV_LAMINAR, b, vmax);
+        break;
+    default:
+        art ? gather_cell_body(x, c, GK_GAUSSIAN, GV_ARTIFICIAL, b, vmax)
+            : gather_cell_body(x, c, GK_GAUSSIAN, GV_LAMINAR, b, vmax);
+        break;
+    }
+}
+
+/* bytes of n elements of size sz, rounded up to the alignment */
+static size_t gather_round(size_t n, size_t sz)
+{
+    return (n * sz + GATHER_ALIGN - 1) / GATHER_ALIGN * GATHER_ALIGN;
+}
+
+static size_t gather_arrays_bytes(int n)
+{
+    return 2 * gather_round((size_t)n, sizeof(xz_t)) +
+           8 * gather_round((size_t)n, sizeof(float));
+}
+
+/* a's arrays for n elements from q (aligned); returns the end */
+static char *gather_arrays_place(struct gather_arrays *a, char *q, int n)
+{
+    size_t nx = gather_round((size_t)n, sizeof(xz_t));
+    size_t nf = gather_round((size_t)n, sizeof(float));
+    a->x = (xz_t *)q;
+    a->z = (xz_t *)(q + nx);
+    q += 2 * nx;
+    float **fa[] = {&a->u, &a->w, &a->rho, &a->cs, &a->pr, &a->pm, &a->rt, &a->fl};
+    for (size_t k = 0; k < sizeof fa / sizeof fa[0]; k++, q += nf)
+        *fa[k] = (float *)q;
+    return q;
+}
+
+/* the largest 3x3 block of cells, padded to a multiple of GATHER_LANES */
+static int gather_block_cap(const struct sph_state *s)
+{
+    int ncx = s->gi->ncx, ncz = s->gi->ncz, cap = GATHER_LANES;
+    for (int lz = 1; lz <= ncz; lz++)
+        for (int lx = 1; lx <= ncx; lx++) {
+            int n = 0;
+            for (int z = lz - 1; z <= lz + 1; z++)
+                for (int xx = lx - 1; xx <= lx + 1; xx++)
+                    if (z >= 1 && z <= ncz && xx >= 1 && xx <= ncx) {
+                        int c = xx + (z - 1) * ncx;
+                        n += *sph_nc(s, c, 1) + *sph_nc(s, c, 2);
+                    }
+            n = (n + GATHER_LANES - 1) / GATHER_LANES * GATHER_LANES;
+            cap = n > cap ? n : cap;
+        }
+    return cap;
+}
+
+/* room for n sorted particles, nct cells and nthr blocks of blk_cap
+ * particles, in one aligned allocation (returned; NULL: no memory) */
+static void *gather_alloc(struct gather_ctx *x, int n, int nct, int nthr)
+{
+    size_t bytes = gather_arrays_bytes(n) + gather_round((size_t)n, sizeof(int)) +
+                   gather_round((size_t)nct + 2, sizeof(int)) +
+                   gather_round((size_t)nthr, sizeof(struct gather_arrays)) +
+                   (size_t)nthr * gather_arrays_bytes(x->blk_cap);
+    char *b = aligned_alloc(GATHER_ALIGN, bytes);
+    if (b == NULL)
+        return NULL;
+    char *q = gather_arrays_place(&x->g.a, b, n);
+    x->g.idx = (int *)q;
+    q += gather_round((size_t)n, sizeof(int));
+    x->g.cstart = (int *)q;
+    q += gather_round((size_t)nct + 2, sizeof(int));
+    x->blk = (struct gather_arrays *)q;
+    q += gather_round((size_t)nthr, sizeof(struct gather_arrays));
+    for (int t = 0; t < nthr; t++)
+        q = gather_arrays_place(&x->blk[t], q, x->blk_cap);
+    return b;
+}
+
+/* copies the listed particles in cell order (boundary, then fluid) */
+static void gather_fill(const struct sph_state *s, struct gather_soa *g,
+                        int tensile)
+{
+    struct gather_arrays *a = &g->a;
+    int nct = s->gi->nct, n = 0;
+    for (int c = 1; c <= nct; c++) {
+        g->cstart[c] = n;
+        for (int kind = 1; kind <= 2; kind++) {
+            const int *list = sph_cell_list(s, c, kind);
+            int nk = *sph_nc(s, c, kind);
+            for (int m = 1; m <= nk; m++, n++) {
+                int p = list[m];
+                g->idx[n] = p;
+                a->x[n] = s->xp[p];
+                a->z[n] = s->zp[p];
+                a->u[n] = s->up[p];
+                a->w[n] = s->wp[p];
+                a->rho[n] = s->rhop[p];
+                a->cs[n] = s->cs[p];
+                a->pr[n] = s->pr[p];
+                a->pm[n] = s->pm[p];
+                a->rt[n] = !tensile      ? 0.0f
+                           : s->p[p] > 0 ? 0.01f * s->pr[p]
+                                         : 0.2f * fabsf(s->pr[p]);
+                a->fl[n] = kind == 2 ? 1.0f : 0.0f;
+            }
+        }
+    }
+    g->cstart[nct + 1] = n;
+}
+
+int forces_gather_2d(struct sph_state *s)
+{
+    int nct = s->gi->nct, n = 0;
+    for (int c = 1; c <= nct; c++)
+        n += *sph_nc(s, c, 1) + *sph_nc(s, c, 2);
+    int nthr = s->threads > 1 ? s->threads : 1;
+    struct gather_ctx x = {
+        .ncx = s->gi->ncx,
+        .ncz = s->gi->ncz,
+        .blk_cap = gather_block_cap(s),
+        .ax = s->ax,
+        .az = s->az,
+        .ar = s->ar,
+        .ae = s->aTE,
+        .xc = s->xcor,
+        .zc = s->zcor,
+    };
+    void *block = gather_alloc(&x, n > 0 ? n : 1, nct, nthr);
+    if (block == NULL)
+        return MSPH_ENOMEM;
+    const struct sph_const_r *cr = s->cr;
+    x.k = (struct gather_par){
+        .oh = 1.0f / s->ir->h, .fourh2 = cr->fourh2, .hh = cr->hh,
+        .eta2 = cr->eta2, .h = s->ir->h, .od_w = cr->od_Wdeltap,
+        .visc = s->mr->visc_pair, .a2 = cr->a2, .a24 = cr->a24,
+        .c1 = cr->c1, .c2 = cr->c2, .d1 = cr->d1, .b1 = cr->b1,
+        .e1 = cr->e1, .f1 = cr->f1, .awen = cr->Awen, .bwen = cr->Bwen};
+    int tensile = s->ci->i_tensile == 1;
+    if (!tensile)
+        x.k.od_w = 0.0f;
+    gather_fill(s, &x.g, tensile);
+
+    int kernel = s->ii->i_kernel, visc = s->ii->i_viscos;
+    float vmax = -INFINITY;
+#pragma omp parallel num_threads(nthr) reduction(max : vmax)
+    {
+        struct gather_arrays *b = &x.blk[omp_get_thread_num()];
+#pragma omp for schedule(dynamic, 4)
+        for (int c = 1; c <= nct; c++)
+            if (x.g.cstart[c + 1] > x.g.cstart[c])
+                gather_cell(&x, kernel, visc, c, b, &vmax);
+    }
+    s->sr->visc_dt = vmax > s->sr->visc_dt ? vmax : s->sr->visc_dt;
+    free(block);
+    return MSPH_OK;
+}
