@@ -203,20 +203,22 @@ gather_particle(const struct gather_ctx *x, const struct gather_arrays *b,
     return r;
 }
 
-/* element d of b := element j of the sorted arrays */
+/* elements j0..j1-1 of the sorted arrays g to d.. of b */
 static inline void gather_copy(struct gather_arrays *b, int d,
-                               const struct gather_arrays *g, int j)
+                               const struct gather_arrays *g, int j0, int j1)
 {
-    b->x[d] = g->x[j];
-    b->z[d] = g->z[j];
-    b->u[d] = g->u[j];
-    b->w[d] = g->w[j];
-    b->rho[d] = g->rho[j];
-    b->cs[d] = g->cs[j];
-    b->pr[d] = g->pr[j];
-    b->pm[d] = g->pm[j];
-    b->rt[d] = g->rt[j];
-    b->fl[d] = g->fl[j];
+    size_t nx = (size_t)(j1 - j0) * sizeof(xz_t);
+    size_t nf = (size_t)(j1 - j0) * sizeof(float);
+    memcpy(b->x + d, g->x + j0, nx);
+    memcpy(b->z + d, g->z + j0, nx);
+    memcpy(b->u + d, g->u + j0, nf);
+    memcpy(b->w + d, g->w + j0, nf);
+    memcpy(b->rho + d, g->rho + j0, nf);
+    memcpy(b->cs + d, g->cs + j0, nf);
+    memcpy(b->pr + d, g->pr + j0, nf);
+    memcpy(b->pm + d, g->pm + j0, nf);
+    memcpy(b->rt + d, g->rt + j0, nf);
+    memcpy(b->fl + d, g->fl + j0, nf);
 }
 
 /* element d of b: a boundary particle of no mass, far from everything
@@ -245,8 +247,9 @@ static int gather_block(const struct gather_ctx *x, int c,
         if (lz + dz < 1 || lz + dz > ncz)
             continue;
         int cc = c + dz * ncx;
-        for (int j = g->cstart[cc + clo]; j < g->cstart[cc + chi + 1]; j++)
-            gather_copy(b, n++, &g->a, j);
+        int j0 = g->cstart[cc + clo], j1 = g->cstart[cc + chi + 1];
+        gather_copy(b, n, &g->a, j0, j1);
+        n += j1 - j0;
     }
     for (; n % GATHER_LANES != 0; n++)
         gather_pad(b, n);
