@@ -370,36 +370,42 @@ static void *gather_alloc(struct gather_ctx *x, int n, int nct, int nthr)
     return b;
 }
 
-/* copies the listed particles in cell order (boundary, then fluid) */
+/* copies the listed particles in cell order (boundary, then fluid), the
+ * cells shared among nthr threads */
 static void gather_fill(const struct sph_state *s, struct gather_soa *g,
-                        int tensile)
+                        int tensile, int nthr)
 {
     struct gather_arrays *a = &g->a;
     int nct = s->gi->nct, n = 0;
     for (int c = 1; c <= nct; c++) {
         g->cstart[c] = n;
+        n += *sph_nc(s, c, 1) + *sph_nc(s, c, 2);
+    }
+    g->cstart[nct + 1] = n;
+#pragma omp parallel for schedule(static) num_threads(nthr)
+    for (int c = 1; c <= nct; c++) {
+        int d = g->cstart[c];
         for (int kind = 1; kind <= 2; kind++) {
             const int *list = sph_cell_list(s, c, kind);
             int nk = *sph_nc(s, c, kind);
-            for (int m = 1; m <= nk; m++, n++) {
+            for (int m = 1; m <= nk; m++, d++) {
                 int p = list[m];
-                g->idx[n] = p;
-                a->x[n] = s->xp[p];
-                a->z[n] = s->zp[p];
-                a->u[n] = s->up[p];
-                a->w[n] = s->wp[p];
-                a->rho[n] = s->rhop[p];
-                a->cs[n] = s->cs[p];
-                a->pr[n] = s->pr[p];
-                a->pm[n] = s->pm[p];
-                a->rt[n] = !tensile      ? 0.0f
+                g->idx[d] = p;
+                a->x[d] = s->xp[p];
+                a->z[d] = s->zp[p];
+                a->u[d] = s->up[p];
+                a->w[d] = s->wp[p];
+                a->rho[d] = s->rhop[p];
+                a->cs[d] = s->cs[p];
+                a->pr[d] = s->pr[p];
+                a->pm[d] = s->pm[p];
+                a->rt[d] = !tensile      ? 0.0f
                            : s->p[p] > 0 ? 0.01f * s->pr[p]
                                          : 0.2f * fabsf(s->pr[p]);
-                a->fl[n] = kind == 2 ? 1.0f : 0.0f;
+                a->fl[d] = kind == 2 ? 1.0f : 0.0f;
             }
         }
     }
-    g->cstart[nct + 1] = n;
 }
 
 int forces_gather_2d(struct sph_state *s)
@@ -432,7 +438,7 @@ int forces_gather_2d(struct sph_state *s)
     int tensile = s->ci->i_tensile == 1;
     if (!tensile)
         x.k.od_w = 0.0f;
-    gather_fill(s, &x.g, tensile);
+    gather_fill(s, &x.g, tensile, nthr);
 
     int kernel = s->ii->i_kernel, visc = s->ii->i_viscos;
     float vmax = -INFINITY;
