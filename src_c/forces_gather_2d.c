@@ -127,80 +127,134 @@ gather_kernel(const struct gather_par *k, int kernel, float rr2, float *fac,
     }
 }
 
-/* i's sums over its pairs; vmax: the viscous monitor's maximum */
-struct gather_sums {
-    float ax, az, ar, ae, xc, zc, vmax;
+/* what a particle sums over its pairs; vm: the viscous monitor's maximum */
+struct gather_acc {
+    float ax, az, ar, ae, xc, zc, vm;
 };
 
-/* particle i's side of its pairs with the n particles of b (n a multiple
- * of GATHER_LANES; spec 17.5 steps 1-14, 17.7): every term carries m_j,
- * which the mask zeroes for the pairs the legacy does not visit */
-static inline __attribute__((always_inline)) struct gather_sums
-gather_particle(const struct gather_ctx *x, const struct gather_arrays *b,
-                int n, int kernel, int visc, const struct gather_arrays *g,
-                int i)
+/* one particle's values as the pair terms read them */
+struct gather_pt {
+    xz_t x, z;
+    float u, w, rho, cs, pr, pm, rt, fl;
+};
+
+/* i's side of the pair (i, j), added to a (spec 17.5 steps 1-14, 17.7,
+ * reordered): every term carries m_j, which the mask zeroes when the
+ * legacy does not visit the pair */
+static inline __attribute__((always_inline)) void
+gather_pair(const struct gather_par *k, int kernel, int visc,
+            const struct gather_pt *pi, const struct gather_pt *pj,
+            struct gather_acc *a)
 {
-    const struct gather_par *k = &x->k;
-    const xz_t *restrict px = b->x, *restrict pz = b->z;
-    const float *restrict pu = b->u, *restrict pw = b->w, *restrict prho = b->rho,
-                *restrict pcs = b->cs, *restrict ppr = b->pr,
-                *restrict ppm = b->pm, *restrict prt = b->rt,
-                *restrict pfl = b->fl;
-    xz_t xi = g->x[i], zi = g->z[i];
-    float ui = g->u[i], wi = g->w[i], rhoi = g->rho[i], csi = g->cs[i];
-    float pri = g->pr[i], rti = g->rt[i], fli = g->fl[i];
-    float fourh2 = k->fourh2, hh = k->hh, eta2 = k->eta2, odw = k->od_w;
-    float hv = k->h, visc_c = k->visc;
-    float ax = 0.0f, az = 0.0f, ar = 0.0f, ae = 0.0f, xc = 0.0f, zc = 0.0f;
-    float vm = -INFINITY;
-#pragma omp simd reduction(+ : ax, az, ar, ae, xc, zc) reduction(max : vm)
-    for (int j = 0; j < n; j++) {
-        xz_t dxx = xi - px[j], dzx = zi - pz[j];
-        float rr2 = (float)(dxx * dxx + dzx * dzx);
-        float drx = (float)dxx, drz = (float)dzx;
-        int ok = (rr2 < fourh2) & (rr2 > GATHER_RR2_MIN) &
-                 (fli + pfl[j] > 0.5f);
-        float mj = ok ? ppm[j] : 0.0f;
-        /* a harmless separation for the lanes that are not pairs */
-        float r2 = ok ? rr2 : hh;
-        float fac, wab;
-        gather_kernel(k, kernel, r2, &fac, &wab);
-        float frx = fac * drx, frz = fac * drz;
-        float dux = ui - pu[j], dwz = wi - pw[j];
-        float robar = 2.0f / (rhoi + prho[j]);
-        float dot = drx * dux + drz * dwz;
-        float ore = 1.0f / (r2 + eta2);
-        float vdt = ok ? dot * ore : -INFINITY;
-        vm = vm > vdt ? vm : vdt;
-        float fw = wab * odw;
-        fw = fw * fw;
-        fw = fw * fw;
-        float pmp = pri + ppr[j] + (rti + prt[j]) * fw;
-        float dvgw = dux * frx + dwz * frz;
-        float term;
-        if (visc == GV_ARTIFICIAL) {
-            /* Pi = -(alpha cbar mu)/rhobar with 1/rhobar = robar */
-            float cbar = 0.5f * (csi + pcs[j]);
-            float amu = hv * dot * ore;
-            float piv = dot <= 0.0f ? -(visc_c * cbar * amu * robar) : 0.0f;
-            float fp = pmp + piv;
-            term = 0.5f * piv * dvgw;
-            ax -= mj * fp * frx;
-            az -= mj * fp * frz;
-        } else {
-            float kl = 2.0f * visc_c * robar * ((drx * frx + drz * frz) * ore);
-            term = -(0.5f * kl * (dux * dux + dwz * dwz));
-            ax += mj * (kl * dux - pmp * frx);
-            az += mj * (kl * dwz - pmp * frz);
-        }
-        ae += mj * (0.5f * pmp * dvgw + term);
-        ar += mj * dvgw;
-        float sx = mj * wab * robar;
-        xc -= dux * sx;
-        zc -= dwz * sx;
+    xz_t dxx = pi->x - pj->x, dzx = pi->z - pj->z;
+    float rr2 = (float)(dxx * dxx + dzx * dzx);
+    float drx = (float)dxx, drz = (float)dzx;
+    int ok = (rr2 < k->fourh2) & (rr2 > GATHER_RR2_MIN) & (pi->fl + pj->fl > 0.5f);
+    float mj = ok ? pj->pm : 0.0f;
+    /* a harmless separation for the lanes that are not pairs */
+    float r2 = ok ? rr2 : k->hh;
+    float fac, wab;
+    gather_kernel(k, kernel, r2, &fac, &wab);
+    float frx = fac * drx, frz = fac * drz;
+    float dux = pi->u - pj->u, dwz = pi->w - pj->w;
+    float robar = 2.0f / (pi->rho + pj->rho);
+    float dot = drx * dux + drz * dwz;
+    float ore = 1.0f / (r2 + k->eta2);
+    float vdt = ok ? dot * ore : -INFINITY;
+    a->vm = a->vm > vdt ? a->vm : vdt;
+    float fw = wab * k->od_w;
+    fw = fw * fw;
+    fw = fw * fw;
+    float pmp = pi->pr + pj->pr + (pi->rt + pj->rt) * fw;
+    float dvgw = dux * frx + dwz * frz;
+    float term;
+    if (visc == GV_ARTIFICIAL) {
+        /* Pi = -(alpha cbar mu)/rhobar with 1/rhobar = robar */
+        float cbar = 0.5f * (pi->cs + pj->cs);
+        float amu = k->h * dot * ore;
+        float piv = dot <= 0.0f ? -(k->visc * cbar * amu * robar) : 0.0f;
+        float fp = pmp + piv;
+        term = 0.5f * piv * dvgw;
+        a->ax -= mj * fp * frx;
+        a->az -= mj * fp * frz;
+    } else {
+        float kl = 2.0f * k->visc * robar * ((drx * frx + drz * frz) * ore);
+        term = -(0.5f * kl * (dux * dux + dwz * dwz));
+        a->ax += mj * (kl * dux - pmp * frx);
+        a->az += mj * (kl * dwz - pmp * frz);
     }
-    struct gather_sums r = {ax, az, ar, ae, xc, zc, vm};
-    return r;
+    a->ae += mj * (0.5f * pmp * dvgw + term);
+    a->ar += mj * dvgw;
+    float sx = mj * wab * robar;
+    a->xc -= dux * sx;
+    a->zc -= dwz * sx;
+}
+
+static inline __attribute__((always_inline)) struct gather_pt
+gather_at(const struct gather_arrays *a, int j)
+{
+    struct gather_pt p = {a->x[j],  a->z[j],  a->u[j],  a->w[j], a->rho[j],
+                          a->cs[j], a->pr[j], a->pm[j], a->rt[j], a->fl[j]};
+    return p;
+}
+
+/* the sums of GATHER_LANES particles, lane by lane */
+struct gather_lanes {
+    float ax[GATHER_LANES], az[GATHER_LANES], ar[GATHER_LANES],
+        ae[GATHER_LANES], xc[GATHER_LANES], zc[GATHER_LANES],
+        vm[GATHER_LANES];
+};
+
+/* the sums of the particles i0..i0+GATHER_LANES-1 of the sorted arrays g
+ * (one per lane) over the n particles of b, in the order of b, into o */
+static inline __attribute__((always_inline)) void
+gather_lanes(const struct gather_ctx *x, const struct gather_arrays *b, int n,
+             int kernel, int visc, const struct gather_arrays *g, int i0,
+             struct gather_lanes *restrict o)
+{
+    for (int l = 0; l < GATHER_LANES; l++) {
+        o->ax[l] = o->az[l] = o->ar[l] = o->ae[l] = o->xc[l] = o->zc[l] = 0.0f;
+        o->vm[l] = -INFINITY;
+    }
+    /* i's values: the lanes' own copies, which no store can change */
+    struct gather_lanes_pt {
+        xz_t x[GATHER_LANES], z[GATHER_LANES];
+        float u[GATHER_LANES], w[GATHER_LANES], rho[GATHER_LANES],
+            cs[GATHER_LANES], pr[GATHER_LANES], pm[GATHER_LANES],
+            rt[GATHER_LANES], fl[GATHER_LANES];
+    } q;
+    for (int l = 0; l < GATHER_LANES; l++) {
+        struct gather_pt p = gather_at(g, i0 + l);
+        q.x[l] = p.x;
+        q.z[l] = p.z;
+        q.u[l] = p.u;
+        q.w[l] = p.w;
+        q.rho[l] = p.rho;
+        q.cs[l] = p.cs;
+        q.pr[l] = p.pr;
+        q.pm[l] = p.pm;
+        q.rt[l] = p.rt;
+        q.fl[l] = p.fl;
+    }
+    const struct gather_par k = x->k;
+    for (int j = 0; j < n; j++) {
+        struct gather_pt pj = gather_at(b, j);
+#pragma omp simd
+        for (int l = 0; l < GATHER_LANES; l++) {
+            struct gather_pt pi = {q.x[l],  q.z[l],  q.u[l],  q.w[l],  q.rho[l],
+                                   q.cs[l], q.pr[l], q.pm[l], q.rt[l], q.fl[l]};
+            struct gather_acc a = {o->ax[l], o->az[l], o->ar[l], o->ae[l],
+                                   o->xc[l], o->zc[l], o->vm[l]};
+            gather_pair(&k, kernel, visc, &pi, &pj, &a);
+            o->ax[l] = a.ax;
+            o->az[l] = a.az;
+            o->ar[l] = a.ar;
+            o->ae[l] = a.ae;
+            o->xc[l] = a.xc;
+            o->zc[l] = a.zc;
+            o->vm[l] = a.vm;
+        }
+    }
 }
 
 /* elements j0..j1-1 of the sorted arrays g to d.. of b */
@@ -222,7 +276,7 @@ static inline void gather_copy(struct gather_arrays *b, int d,
 }
 
 /* element d of b: a boundary particle of no mass, far from everything
- * (the padding of the last lanes) */
+ * (the padding after the last particle) */
 static inline void gather_pad(struct gather_arrays *b, int d)
 {
     b->x[d] = GATHER_FAR;
@@ -233,8 +287,7 @@ static inline void gather_pad(struct gather_arrays *b, int d)
 }
 
 /* the 3x3 block of cells around cell c into b, rows bottom first, each
- * row's three cells one range of the sorted arrays; padded to a multiple
- * of GATHER_LANES; returns the padded count */
+ * row's three cells one range of the sorted arrays; returns the count */
 static int gather_block(const struct gather_ctx *x, int c,
                         struct gather_arrays *b)
 {
@@ -251,28 +304,31 @@ static int gather_block(const struct gather_ctx *x, int c,
         gather_copy(b, n, &g->a, j0, j1);
         n += j1 - j0;
     }
-    for (; n % GATHER_LANES != 0; n++)
-        gather_pad(b, n);
     return n;
 }
 
-/* the particles of cell c, with b thread's block */
+/* the particles of cell c, GATHER_LANES at a time (one per lane), over
+ * the block b of the thread */
 static inline __attribute__((always_inline)) void
 gather_cell_body(const struct gather_ctx *x, int c, int kernel, int visc,
                  struct gather_arrays *b, float *vmax)
 {
     const struct gather_soa *g = &x->g;
     int n = gather_block(x, c, b);
-    for (int i = g->cstart[c]; i < g->cstart[c + 1]; i++) {
-        struct gather_sums r = gather_particle(x, b, n, kernel, visc, &g->a, i);
-        int p = g->idx[i];
-        x->ax[p] += r.ax;
-        x->az[p] += r.az;
-        x->ar[p] += r.ar;
-        x->ae[p] += r.ae;
-        x->xc[p] += r.xc;
-        x->zc[p] += r.zc;
-        *vmax = r.vmax > *vmax ? r.vmax : *vmax;
+    struct gather_lanes o;
+    for (int i0 = g->cstart[c]; i0 < g->cstart[c + 1]; i0 += GATHER_LANES) {
+        gather_lanes(x, b, n, kernel, visc, &g->a, i0, &o);
+        int ni = g->cstart[c + 1] - i0;
+        for (int l = 0; l < GATHER_LANES && l < ni; l++) {
+            int p = g->idx[i0 + l];
+            x->ax[p] += o.ax[l];
+            x->az[p] += o.az[l];
+            x->ar[p] += o.ar[l];
+            x->ae[p] += o.ae[l];
+            x->xc[p] += o.xc[l];
+            x->zc[p] += o.zc[l];
+            *vmax = o.vm[l] > *vmax ? o.vm[l] : *vmax;
+        }
     }
 }
 
@@ -382,6 +438,8 @@ static void gather_fill(const struct sph_state *s, struct gather_soa *g,
         n += *sph_nc(s, c, 1) + *sph_nc(s, c, 2);
     }
     g->cstart[nct + 1] = n;
+    for (int d = n; d < n + GATHER_LANES; d++)
+        gather_pad(a, d);
 #pragma omp parallel for schedule(static) num_threads(nthr)
     for (int c = 1; c <= nct; c++) {
         int d = g->cstart[c];
@@ -425,7 +483,9 @@ int forces_gather_2d(struct sph_state *s)
         .xc = s->xcor,
         .zc = s->zcor,
     };
-    void *block = gather_alloc(&x, n > 0 ? n : 1, nct, nthr);
+    /* the lanes of a cell's last particles read up to GATHER_LANES - 1
+     * past the end: padding */
+    void *block = gather_alloc(&x, n + GATHER_LANES, nct, nthr);
     if (block == NULL)
         return MSPH_ENOMEM;
     const struct sph_const_r *cr = s->cr;
