@@ -25,8 +25,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <omp.h>
-
 #include "sph_pass.h"
 
 /* the kernels (i_kernel) and viscosities (i_viscos) implemented here */
@@ -64,14 +62,11 @@ struct gather_par {
     float a2, a24, c1, c2, d1, b1, e1, f1, awen, bwen;
 };
 
-/* what the cell loop needs; blk[t]: thread t's copy of the 3x3 block of
- * cells around the cell it works on, room for blk_cap particles */
+/* what the cell loop needs */
 struct gather_ctx {
     struct gather_soa g;
     struct gather_par k;
     int ncx, ncz;
-    struct gather_arrays *blk;
-    int blk_cap;
     float *ax, *az, *ar, *ae, *xc, *zc;
 };
 
@@ -206,9 +201,10 @@ struct gather_lanes {
 };
 
 /* the sums of the particles i0..i0+GATHER_LANES-1 of the sorted arrays g
- * (one per lane) over the n particles of b, in the order of b, into o */
+ * (one per lane) over the particles j0[r]..j1[r]-1, r = 0..nr-1, in this
+ * order, into o */
 static inline __attribute__((always_inline)) void
-gather_lanes(const struct gather_ctx *x, const struct gather_arrays *b, int n,
+gather_lanes(const struct gather_ctx *x, const int *j0, const int *j1, int nr,
              int kernel, int visc, const struct gather_arrays *g, int i0,
              struct gather_lanes *restrict o)
 {
@@ -237,8 +233,9 @@ gather_lanes(const struct gather_ctx *x, const struct gather_arrays *b, int n,
         q.fl[l] = p.fl;
     }
     const struct gather_par k = x->k;
-    for (int j = 0; j < n; j++) {
-        struct gather_pt pj = gather_at(b, j);
+    for (int r = 0; r < nr; r++)
+    for (int j = j0[r]; j < j1[r]; j++) {
+        struct gather_pt pj = gather_at(g, j);
 #pragma omp simd
         for (int l = 0; l < GATHER_LANES; l++) {
             struct gather_pt pi = {q.x[l],  q.z[l],  q.u[l],  q.w[l],  q.rho[l],
@@ -257,24 +254,6 @@ gather_lanes(const struct gather_ctx *x, const struct gather_arrays *b, int n,
     }
 }
 
-/* elements j0..j1-1 of the sorted arrays g to d.. of b */
-static inline void gather_copy(struct gather_arrays *b, int d,
-                               const struct gather_arrays *g, int j0, int j1)
-{
-    size_t nx = (size_t)(j1 - j0) * sizeof(xz_t);
-    size_t nf = (size_t)(j1 - j0) * sizeof(float);
-    memcpy(b->x + d, g->x + j0, nx);
-    memcpy(b->z + d, g->z + j0, nx);
-    memcpy(b->u + d, g->u + j0, nf);
-    memcpy(b->w + d, g->w + j0, nf);
-    memcpy(b->rho + d, g->rho + j0, nf);
-    memcpy(b->cs + d, g->cs + j0, nf);
-    memcpy(b->pr + d, g->pr + j0, nf);
-    memcpy(b->pm + d, g->pm + j0, nf);
-    memcpy(b->rt + d, g->rt + j0, nf);
-    memcpy(b->fl + d, g->fl + j0, nf);
-}
-
 /* element d of b: a boundary particle of no mass, far from everything
  * (the padding after the last particle) */
 static inline void gather_pad(struct gather_arrays *b, int d)
@@ -286,38 +265,39 @@ static inline void gather_pad(struct gather_arrays *b, int d)
     b->cs[d] = b->pr[d] = b->pm[d] = b->rt[d] = b->fl[d] = 0.0f;
 }
 
-/* the 3x3 block of cells around cell c into b, rows bottom first, each
- * row's three cells one range of the sorted arrays; returns the count */
-static int gather_block(const struct gather_ctx *x, int c,
-                        struct gather_arrays *b)
+/* the rows of the 3x3 block of cells around cell c, bottom first, each
+ * row's three cells one range j0[r]..j1[r]-1 of the sorted arrays;
+ * returns the number of rows */
+static int gather_rows(const struct gather_ctx *x, int c, int *j0, int *j1)
 {
     const struct gather_soa *g = &x->g;
     int ncx = x->ncx, ncz = x->ncz;
     int lx = (c - 1) % ncx + 1, lz = (c - 1) / ncx + 1;
     int clo = lx > 1 ? -1 : 0, chi = lx < ncx ? 1 : 0;
-    int n = 0;
+    int nr = 0;
     for (int dz = -1; dz <= 1; dz++) {
         if (lz + dz < 1 || lz + dz > ncz)
             continue;
         int cc = c + dz * ncx;
-        int j0 = g->cstart[cc + clo], j1 = g->cstart[cc + chi + 1];
-        gather_copy(b, n, &g->a, j0, j1);
-        n += j1 - j0;
+        j0[nr] = g->cstart[cc + clo];
+        j1[nr] = g->cstart[cc + chi + 1];
+        nr++;
     }
-    return n;
+    return nr;
 }
 
 /* the particles of cell c, GATHER_LANES at a time (one per lane), over
- * the block b of the thread */
+ * the rows of the 3x3 block of cells around c */
 static inline __attribute__((always_inline)) void
 gather_cell_body(const struct gather_ctx *x, int c, int kernel, int visc,
-                 struct gather_arrays *b, float *vmax)
+                 float *vmax)
 {
     const struct gather_soa *g = &x->g;
-    int n = gather_block(x, c, b);
+    int j0[3], j1[3];
+    int nr = gather_rows(x, c, j0, j1);
     struct gather_lanes o;
     for (int i0 = g->cstart[c]; i0 < g->cstart[c + 1]; i0 += GATHER_LANES) {
-        gather_lanes(x, b, n, kernel, visc, &g->a, i0, &o);
+        gather_lanes(x, j0, j1, nr, kernel, visc, &g->a, i0, &o);
         int ni = g->cstart[c + 1] - i0;
         for (int l = 0; l < GATHER_LANES && l < ni; l++) {
             int p = g->idx[i0 + l];
@@ -333,27 +313,27 @@ gather_cell_body(const struct gather_ctx *x, int c, int kernel, int visc,
 }
 
 /* cell c with the copy of the loop compiled for the run's kernel and
- * viscosity, b the thread's block */
+ * viscosity */
 static void gather_cell(const struct gather_ctx *x, int kernel, int visc,
-                        int c, struct gather_arrays *b, float *vmax)
+                        int c, float *vmax)
 {
     int art = visc == GV_ARTIFICIAL;
     switch (kernel) {
     case GK_WENDLAND:
-        art ? gather_cell_body(x, c, GK_WENDLAND, GV_ARTIFICIAL, b, vmax)
-            : gather_cell_body(x, c, GK_WENDLAND, GV_LAMINAR, b, vmax);
+        art ? gather_cell_body(x, c, GK_WENDLAND, GV_ARTIFICIAL, vmax)
+            : gather_cell_body(x, c, GK_WENDLAND, GV_LAMINAR, vmax);
         break;
     case GK_CUBIC:
-        art ? gather_cell_body(x, c, GK_CUBIC, GV_ARTIFICIAL, b, vmax)
-            : gather_cell_body(x, c, GK_CUBIC, GV_LAMINAR, b, vmax);
+        art ? gather_cell_body(x, c, GK_CUBIC, GV_ARTIFICIAL, vmax)
+            : gather_cell_body(x, c, GK_CUBIC, GV_LAMINAR, vmax);
         break;
     case GK_QUADRATIC:
-        art ? gather_cell_body(x, c, GK_QUADRATIC, GV_ARTIFICIAL, b, vmax)
-            : gather_cell_body(x, c, GK_QUADRATIC, GV_LAMINAR, b, vmax);
+        art ? gather_cell_body(x, c, GK_QUADRATIC, GV_ARTIFICIAL, vmax)
+            : gather_cell_body(x, c, GK_QUADRATIC, GV_LAMINAR, vmax);
         break;
     default:
-        art ? gather_cell_body(x, c, GK_GAUSSIAN, GV_ARTIFICIAL, b, vmax)
-            : gather_cell_body(x, c, GK_GAUSSIAN, GV_LAMINAR, b, vmax);
+        art ? gather_cell_body(x, c, GK_GAUSSIAN, GV_ARTIFICIAL, vmax)
+            : gather_cell_body(x, c, GK_GAUSSIAN, GV_LAMINAR, vmax);
         break;
     }
 }
@@ -384,45 +364,18 @@ static char *gather_arrays_place(struct gather_arrays *a, char *q, int n)
     return q;
 }
 
-/* the largest 3x3 block of cells, padded to a multiple of GATHER_LANES */
-static int gather_block_cap(const struct sph_state *s)
-{
-    int ncx = s->gi->ncx, ncz = s->gi->ncz, cap = GATHER_LANES;
-    for (int lz = 1; lz <= ncz; lz++)
-        for (int lx = 1; lx <= ncx; lx++) {
-            int n = 0;
-            for (int z = lz - 1; z <= lz + 1; z++)
-                for (int xx = lx - 1; xx <= lx + 1; xx++)
-                    if (z >= 1 && z <= ncz && xx >= 1 && xx <= ncx) {
-                        int c = xx + (z - 1) * ncx;
-                        n += *sph_nc(s, c, 1) + *sph_nc(s, c, 2);
-                    }
-            n = (n + GATHER_LANES - 1) / GATHER_LANES * GATHER_LANES;
-            cap = n > cap ? n : cap;
-        }
-    return cap;
-}
-
-/* room for n sorted particles, nct cells and nthr blocks of blk_cap
- * particles, in one aligned allocation (returned; NULL: no memory) */
-static void *gather_alloc(struct gather_ctx *x, int n, int nct, int nthr)
+/* room for n sorted particles and nct cells in one aligned allocation
+ * (returned; NULL: no memory) */
+static void *gather_alloc(struct gather_soa *g, int n, int nct)
 {
     size_t bytes = gather_arrays_bytes(n) + gather_round((size_t)n, sizeof(int)) +
-                   gather_round((size_t)nct + 2, sizeof(int)) +
-                   gather_round((size_t)nthr, sizeof(struct gather_arrays)) +
-                   (size_t)nthr * gather_arrays_bytes(x->blk_cap);
+                   gather_round((size_t)nct + 2, sizeof(int));
     char *b = aligned_alloc(GATHER_ALIGN, bytes);
     if (b == NULL)
         return NULL;
-    char *q = gather_arrays_place(&x->g.a, b, n);
-    x->g.idx = (int *)q;
-    q += gather_round((size_t)n, sizeof(int));
-    x->g.cstart = (int *)q;
-    q += gather_round((size_t)nct + 2, sizeof(int));
-    x->blk = (struct gather_arrays *)q;
-    q += gather_round((size_t)nthr, sizeof(struct gather_arrays));
-    for (int t = 0; t < nthr; t++)
-        q = gather_arrays_place(&x->blk[t], q, x->blk_cap);
+    char *q = gather_arrays_place(&g->a, b, n);
+    g->idx = (int *)q;
+    g->cstart = (int *)(q + gather_round((size_t)n, sizeof(int)));
     return b;
 }
 
@@ -475,7 +428,6 @@ int forces_gather_2d(struct sph_state *s)
     struct gather_ctx x = {
         .ncx = s->gi->ncx,
         .ncz = s->gi->ncz,
-        .blk_cap = gather_block_cap(s),
         .ax = s->ax,
         .az = s->az,
         .ar = s->ar,
@@ -485,7 +437,7 @@ int forces_gather_2d(struct sph_state *s)
     };
     /* the lanes of a cell's last particles read up to GATHER_LANES - 1
      * past the end: padding */
-    void *block = gather_alloc(&x, n + GATHER_LANES, nct, nthr);
+    void *block = gather_alloc(&x.g, n + GATHER_LANES, nct);
     if (block == NULL)
         return MSPH_ENOMEM;
     const struct sph_const_r *cr = s->cr;
@@ -502,14 +454,11 @@ int forces_gather_2d(struct sph_state *s)
 
     int kernel = s->ii->i_kernel, visc = s->ii->i_viscos;
     float vmax = -INFINITY;
-#pragma omp parallel num_threads(nthr) reduction(max : vmax)
-    {
-        struct gather_arrays *b = &x.blk[omp_get_thread_num()];
-#pragma omp for schedule(dynamic, 4)
-        for (int c = 1; c <= nct; c++)
-            if (x.g.cstart[c + 1] > x.g.cstart[c])
-                gather_cell(&x, kernel, visc, c, b, &vmax);
-    }
+#pragma omp parallel for schedule(dynamic, 4) num_threads(nthr) \
+    reduction(max : vmax)
+    for (int c = 1; c <= nct; c++)
+        if (x.g.cstart[c + 1] > x.g.cstart[c])
+            gather_cell(&x, kernel, visc, c, &vmax);
     s->sr->visc_dt = vmax > s->sr->visc_dt ? vmax : s->sr->visc_dt;
     free(block);
     return MSPH_OK;
