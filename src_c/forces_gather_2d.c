@@ -38,6 +38,10 @@ static const float GATHER_RR2_MIN = 1.e-18f;
 enum { GATHER_ALIGN = 64 };
 /* the j loop's lanes (a multiple of the widest vector's floats) */
 enum { GATHER_LANES = 16 };
+/* the squared reach of the box test of gather_lanes, in units of 4h^2: a
+ * little more than 1, so that rounding keeps every j with a pair r^2 <
+ * 4h^2 (the lanes test r^2 itself) */
+static const float GATHER_REACH = 1.001f;
 /* the position of the padding particles: out of reach of every particle */
 static const xz_t GATHER_FAR = (xz_t)1.e15;
 
@@ -201,12 +205,14 @@ struct gather_lanes {
 };
 
 /* the sums of the particles i0..i0+GATHER_LANES-1 of the sorted arrays g
- * (one per lane) over the particles j0[r]..j1[r]-1, r = 0..nr-1, in this
- * order, into o */
+ * (one per lane, the first ni of them wanted) over the particles
+ * j0[r]..j1[r]-1, r = 0..nr-1, in this order, into o; a j out of reach
+ * of the box around the wanted i (and a boundary j when they are all
+ * boundary particles) is skipped: the lanes would mask all its pairs */
 static inline __attribute__((always_inline)) void
 gather_lanes(const struct gather_ctx *x, const int *j0, const int *j1, int nr,
              int kernel, int visc, const struct gather_arrays *g, int i0,
-             struct gather_lanes *restrict o)
+             int ni, struct gather_lanes *restrict o)
 {
     for (int l = 0; l < GATHER_LANES; l++) {
         o->ax[l] = o->az[l] = o->ar[l] = o->ae[l] = o->xc[l] = o->zc[l] = 0.0f;
@@ -232,10 +238,24 @@ gather_lanes(const struct gather_ctx *x, const int *j0, const int *j1, int nr,
         q.rt[l] = p.rt;
         q.fl[l] = p.fl;
     }
+    xz_t xlo = q.x[0], xhi = q.x[0], zlo = q.z[0], zhi = q.z[0];
+    float fluid = 0.0f;
+    for (int l = 0; l < ni && l < GATHER_LANES; l++) {
+        xlo = q.x[l] < xlo ? q.x[l] : xlo;
+        xhi = q.x[l] > xhi ? q.x[l] : xhi;
+        zlo = q.z[l] < zlo ? q.z[l] : zlo;
+        zhi = q.z[l] > zhi ? q.z[l] : zhi;
+        fluid = fluid + q.fl[l];
+    }
     const struct gather_par k = x->k;
+    xz_t reach2 = (xz_t)(k.fourh2 * GATHER_REACH);
     for (int r = 0; r < nr; r++)
     for (int j = j0[r]; j < j1[r]; j++) {
         struct gather_pt pj = gather_at(g, j);
+        xz_t ex = pj.x < xlo ? xlo - pj.x : pj.x > xhi ? pj.x - xhi : 0;
+        xz_t ez = pj.z < zlo ? zlo - pj.z : pj.z > zhi ? pj.z - zhi : 0;
+        if (ex * ex + ez * ez >= reach2 || (fluid == 0.0f && pj.fl == 0.0f))
+            continue;
 #pragma omp simd
         for (int l = 0; l < GATHER_LANES; l++) {
             struct gather_pt pi = {q.x[l],  q.z[l],  q.u[l],  q.w[l],  q.rho[l],
@@ -297,8 +317,8 @@ gather_cell_body(const struct gather_ctx *x, int c, int kernel, int visc,
     int nr = gather_rows(x, c, j0, j1);
     struct gather_lanes o;
     for (int i0 = g->cstart[c]; i0 < g->cstart[c + 1]; i0 += GATHER_LANES) {
-        gather_lanes(x, j0, j1, nr, kernel, visc, &g->a, i0, &o);
         int ni = g->cstart[c + 1] - i0;
+        gather_lanes(x, j0, j1, nr, kernel, visc, &g->a, i0, ni, &o);
         for (int l = 0; l < GATHER_LANES && l < ni; l++) {
             int p = g->idx[i0 + l];
             x->ax[p] += o.ax[l];
