@@ -11,17 +11,17 @@
  * 1e-18 < r^2 < 4h^2; spec 5.2): with dx = x_i - x_j and du = u_i - u_j
  * each term of 17.5 for j is the term for i with i and j exchanged, so
  * one formula serves both sides and every pair is computed twice, once
- * for each particle.  The j loop has no scattered writes and runs in
- * single-precision SIMD lanes (masked by the pair conditions); the cells
- * are shared among the threads, and each particle's sum is formed by one
- * thread in a fixed order, so the bytes do not depend on the thread
- * count.  The arithmetic is reordered (the pressure and artificial
+ * for each particle, and nothing is scattered.  The SIMD lanes are the
+ * particles of a cell, GATHER_LANES at a time, all against one j of the
+ * block at a time (single precision, masked by the pair conditions); the
+ * cells are shared among the threads, and each particle's sum is formed
+ * by one thread in a fixed order, so the bytes do not depend on the
+ * thread count.  The arithmetic is reordered (the pressure and artificial
  * viscosity terms combined, products with reciprocals, FMA), which the
  * rounding envelope judges (docs/performance.md). */
 #include "forces_gather_2d.h"
 
 #include <math.h>
-#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -32,11 +32,10 @@ enum { GK_GAUSSIAN = 1, GK_QUADRATIC = 2, GK_CUBIC = 3, GK_WENDLAND = 5 };
 enum { GV_ARTIFICIAL = 1, GV_LAMINAR = 2 };
 /* the pair conditions of the legacy visits (cell_visit.h) */
 static const float GATHER_RR2_MIN = 1.e-18f;
-/* the SoA arrays start at this alignment, so that the vector loops'
- * split into lanes depends on the indices only (the same bytes run after
- * run) */
+/* the alignment of the SoA arrays */
 enum { GATHER_ALIGN = 64 };
-/* the j loop's lanes (a multiple of the widest vector's floats) */
+/* the particles computed together, one per SIMD lane (the floats of the
+ * widest vector, AVX-512) */
 enum { GATHER_LANES = 16 };
 /* the squared reach of the box test of gather_lanes, in units of 4h^2: a
  * little more than 1, so that rounding keeps every j with a pair r^2 <
