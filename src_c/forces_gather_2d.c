@@ -70,8 +70,21 @@ struct gather_ctx {
     struct gather_soa g;
     struct gather_par k;
     int ncx, ncz;
+    int periodic;  /* x-periodic: the block wraps round in x */
+    xz_t period;   /* the container's width, x_max - x_min (spec 12) */
     float *ax, *az, *ar, *ae, *xc, *zc;
 };
+
+/* a range j0..j1-1 of the sorted arrays, its particles seen at x + shift
+ * (the images across the x-periodic boundary) */
+struct gather_seg {
+    int j0, j1;
+    xz_t shift;
+};
+
+/* the most segments of a block: three rows of a wrapped and a plain range
+ * (or a plain range and a wrapped one) */
+enum { GATHER_SEGS = 6 };
 
 int forces_gather_supported(const struct sph_state *s)
 {
@@ -88,7 +101,8 @@ int forces_gather_supported(const struct sph_state *s)
            (ii->i_viscos == GV_ARTIFICIAL || ii->i_viscos == GV_LAMINAR) &&
            (k == GK_GAUSSIAN || k == GK_QUADRATIC || k == GK_CUBIC ||
             k == GK_WENDLAND) &&
-           ii->i_periodicOBs[0] != 1 && s->mi->i_visc_phases != 1 &&
+           (ii->i_periodicOBs[0] != 1 || s->gi->ncx >= 3) &&
+           s->mi->i_visc_phases != 1 &&
            !snapshot_vort;
 }
 
@@ -138,13 +152,18 @@ struct gather_pt {
 
 /* i's side of the pair (i, j), added to a (spec 17.5 steps 1-14, 17.7,
  * reordered): every term carries m_j, which the mask zeroes when the
- * legacy does not visit the pair */
+ * legacy does not visit the pair; wrap: j is an image across the
+ * x-periodic boundary */
 static inline __attribute__((always_inline)) void
 gather_pair(const struct gather_par *k, int kernel, int visc,
-            const struct gather_pt *pi, const struct gather_pt *pj,
+            const struct gather_pt *pi, const struct gather_pt *pj, int wrap,
             struct gather_acc *a)
 {
     xz_t dxx = pi->x - pj->x, dzx = pi->z - pj->z;
+    /* across the x-periodic boundary the separation is rounded to single
+     * also in double-XZ runs (spec 1.2, 17.9) */
+    if (wrap)
+        dxx = (xz_t)(float)dxx;
     float rr2 = (float)(dxx * dxx + dzx * dzx);
     float drx = (float)dxx, drz = (float)dzx;
     int ok = (rr2 < k->fourh2) & (rr2 > GATHER_RR2_MIN) & (pi->fl + pj->fl > 0.5f);
@@ -204,12 +223,12 @@ struct gather_lanes {
 };
 
 /* the sums of the particles i0..i0+GATHER_LANES-1 of the sorted arrays g
- * (one per lane, the first ni of them wanted) over the particles
- * j0[r]..j1[r]-1, r = 0..nr-1, in this order, into o; a j out of reach
+ * (one per lane, the first ni of them wanted) over the particles of the
+ * segments seg[0..ns-1], in this order, into o; a j out of reach
  * of the box around the wanted i (and a boundary j when they are all
  * boundary particles) is skipped: the lanes would mask all its pairs */
 static inline __attribute__((always_inline)) void
-gather_lanes(const struct gather_ctx *x, const int *j0, const int *j1, int nr,
+gather_lanes(const struct gather_ctx *x, const struct gather_seg *seg, int ns,
              int kernel, int visc, const struct gather_arrays *g, int i0,
              int ni, struct gather_lanes *restrict o)
 {
@@ -248,9 +267,11 @@ gather_lanes(const struct gather_ctx *x, const int *j0, const int *j1, int nr,
     }
     const struct gather_par k = x->k;
     xz_t reach2 = (xz_t)(k.fourh2 * GATHER_REACH);
-    for (int r = 0; r < nr; r++)
-    for (int j = j0[r]; j < j1[r]; j++) {
+    for (int r = 0; r < ns; r++)
+    for (int j = seg[r].j0; j < seg[r].j1; j++) {
         struct gather_pt pj = gather_at(g, j);
+        pj.x = pj.x + seg[r].shift;
+        int wrap = seg[r].shift != 0;
         xz_t ex = pj.x < xlo ? xlo - pj.x : pj.x > xhi ? pj.x - xhi : 0;
         xz_t ez = pj.z < zlo ? zlo - pj.z : pj.z > zhi ? pj.z - zhi : 0;
         if (ex * ex + ez * ez >= reach2 || (fluid == 0.0f && pj.fl == 0.0f))
@@ -261,7 +282,7 @@ gather_lanes(const struct gather_ctx *x, const int *j0, const int *j1, int nr,
                                    q.cs[l], q.pr[l], q.pm[l], q.rt[l], q.fl[l]};
             struct gather_acc a = {o->ax[l], o->az[l], o->ar[l], o->ae[l],
                                    o->xc[l], o->zc[l], o->vm[l]};
-            gather_pair(&k, kernel, visc, &pi, &pj, &a);
+            gather_pair(&k, kernel, visc, &pi, &pj, wrap, &a);
             o->ax[l] = a.ax;
             o->az[l] = a.az;
             o->ar[l] = a.ar;
@@ -284,40 +305,50 @@ static inline void gather_pad(struct gather_arrays *b, int d)
     b->cs[d] = b->pr[d] = b->pm[d] = b->rt[d] = b->fl[d] = 0.0f;
 }
 
-/* the rows of the 3x3 block of cells around cell c, bottom first, each
- * row's three cells one range j0[r]..j1[r]-1 of the sorted arrays;
- * returns the number of rows */
-static int gather_rows(const struct gather_ctx *x, int c, int *j0, int *j1)
+/* the segments of the 3x3 block of cells around cell c, rows bottom
+ * first, each row's cells one range of the sorted arrays; with
+ * x-periodicity the first column's west neighbour is the last column
+ * (before the row's range, its images at x - period) and the last
+ * column's east neighbour the first (after it, at x + period; spec 12);
+ * returns the number of segments */
+static int gather_segs(const struct gather_ctx *x, int c,
+                       struct gather_seg *seg)
 {
     const struct gather_soa *g = &x->g;
     int ncx = x->ncx, ncz = x->ncz;
     int lx = (c - 1) % ncx + 1, lz = (c - 1) / ncx + 1;
     int clo = lx > 1 ? -1 : 0, chi = lx < ncx ? 1 : 0;
-    int nr = 0;
+    int ns = 0;
     for (int dz = -1; dz <= 1; dz++) {
         if (lz + dz < 1 || lz + dz > ncz)
             continue;
         int cc = c + dz * ncx;
-        j0[nr] = g->cstart[cc + clo];
-        j1[nr] = g->cstart[cc + chi + 1];
-        nr++;
+        int first = cc - lx + 1, last = first + ncx - 1;
+        if (x->periodic && lx == 1)
+            seg[ns++] = (struct gather_seg){g->cstart[last], g->cstart[last + 1],
+                                            -x->period};
+        seg[ns++] = (struct gather_seg){g->cstart[cc + clo],
+                                        g->cstart[cc + chi + 1], 0};
+        if (x->periodic && lx == ncx)
+            seg[ns++] = (struct gather_seg){g->cstart[first],
+                                            g->cstart[first + 1], x->period};
     }
-    return nr;
+    return ns;
 }
 
 /* the particles of cell c, GATHER_LANES at a time (one per lane), over
- * the rows of the 3x3 block of cells around c */
+ * the segments of the 3x3 block of cells around c */
 static inline __attribute__((always_inline)) void
 gather_cell_body(const struct gather_ctx *x, int c, int kernel, int visc,
                  float *vmax)
 {
     const struct gather_soa *g = &x->g;
-    int j0[3], j1[3];
-    int nr = gather_rows(x, c, j0, j1);
+    struct gather_seg seg[GATHER_SEGS];
+    int ns = gather_segs(x, c, seg);
     struct gather_lanes o;
     for (int i0 = g->cstart[c]; i0 < g->cstart[c + 1]; i0 += GATHER_LANES) {
         int ni = g->cstart[c + 1] - i0;
-        gather_lanes(x, j0, j1, nr, kernel, visc, &g->a, i0, ni, &o);
+        gather_lanes(x, seg, ns, kernel, visc, &g->a, i0, ni, &o);
         for (int l = 0; l < GATHER_LANES && l < ni; l++) {
             int p = g->idx[i0 + l];
             x->ax[p] += o.ax[l];
@@ -447,6 +478,9 @@ int forces_gather_2d(struct sph_state *s)
     struct gather_ctx x = {
         .ncx = s->gi->ncx,
         .ncz = s->gi->ncz,
+        .periodic = s->ii->i_periodicOBs[0] == 1,
+        .period = (xz_t)(s->gd->xmax_container_double -
+                         s->gd->xmin_container_double),
         .ax = s->ax,
         .az = s->az,
         .ar = s->ar,
