@@ -7,18 +7,23 @@
  * its cell.  The serial order is: row by row, in a row cell by cell, each
  * cell's E, N, NW, NE visits (cell_pairs_cell.h); then every cell's same-
  * cell visit; then the x-periodic visits.  A neighbour visit from cell
- * (x, z) touches the cells (x, z), (x+1, z) and (x-1..x+1, z+1), so the
- * cells of row z are touched by the visits of rows z-1 and z only, row
- * z-1's coming first.  The threads take whole rows in increasing order;
- * before the visits of cell (x, z) a thread waits until row z-1 is done
- * up to cell x+2 (the last of row z-1 that touches (x, z) or (x+1, z));
- * it does so for a block of cells at a time (WAVE_BLOCK: waiting for more
- * than needed is safe, and fewer waits cost less).
- * The visits of a row stay in the row's order on one thread, and the
- * visits of row z-1 that touch a cell all come before row z's: each
- * particle gets its terms in the serial order (a wavefront over the
- * rows).  The same-cell visits touch their own cell only and run after
- * all neighbour visits; the few x-periodic visits run serially last.
+ * (x, z) touches the cells (x, z), (x+1, z) and (x-1..x+1, z+1).
+ *
+ * The threads split the grid into strips of columns (at least 3 wide,
+ * balanced by particle count); thread t visits the cells of strip t row
+ * by row, in the serial order within the strip.  Two strips t, t+1 touch
+ * common cells only at their seam, and two rules put those visits in the
+ * serial order:
+ *   1. strip t+1 starts row z when strip t has finished row z (its last
+ *      cell's visits touch the first cells of strip t+1, rows z and z+1);
+ *   2. strip t visits its last two cells of row z when strip t+1 has done
+ *      its first two cells of row z-1 (whose NW and N visits touch them).
+ * Strips three columns wide keep strips t and t+2 apart.  So thread t+1
+ * works on row z-1 while thread t is on row z: a wavefront over the strips
+ * with two waits per row, and each strip's particles (the generator numbers
+ * particles column by column) are mostly its own thread's memory.  The
+ * same-cell visits touch their own cell only and run after all neighbour
+ * visits, strip by strip; the few x-periodic visits run serially last.
  *
  * What a visit writes besides the particles' sums: the viscous monitor
  * (sph_step_r visc_dt, a maximum, which does not depend on the order) and
@@ -41,9 +46,15 @@
 #include "sph_pass.h"
 
 /* busy checks before a waiting thread yields its core, and as many again
- * before it sleeps; the cells of a row a thread visits between two looks
- * at the row before (fewer looks, a longer lag between the rows) */
-enum { WAIT_SPINS = 200, WAVE_BLOCK = 8 };
+ * before it sleeps; the narrowest strip */
+enum { WAIT_SPINS = 200, STRIP_MIN = 3 };
+
+/* a strip's progress: (z - 1) ncx + x of its last cell done, on a cache
+ * line of its own */
+struct strip_progress {
+    atomic_int done;
+    char pad[64 - sizeof(atomic_int)];
+};
 
 /* waits until row_done >= need: spinning first (the row ahead is usually
  * a few cells from done), then yielding the core, then sleeping 20 us at a
@@ -60,49 +71,91 @@ static void wait_row(const atomic_int *row_done, int need)
             sched_yield();
 }
 
-/* one pass (kind_p1) of neighbour and same-cell visits on the threads;
- * row_done[lz] = the last cell of row lz whose visits are complete */
+/* the strips: columns x0[k]..x0[k+1]-1 for k = 0..n-1, balanced by the
+ * number of particles; returns n (1 when the grid is too narrow) */
+static int make_strips(const struct sph_state *s, int nthr, int *x0)
+{
+    int ncx = s->gi->ncx, ncz = s->gi->ncz;
+    int n = ncx / STRIP_MIN < nthr ? ncx / STRIP_MIN : nthr;
+    if (n < 1)
+        n = 1;
+    long total = 0;
+    for (int c = 1; c <= s->gi->nct; c++)
+        total += *sph_nc(s, c, 1) + *sph_nc(s, c, 2);
+    x0[0] = 1;
+    long cum = 0;
+    int k = 1;
+    for (int x = 1; x <= ncx && k < n; x++) {
+        for (int z = 1; z <= ncz; z++) {
+            int c = x + (z - 1) * ncx;
+            cum += *sph_nc(s, c, 1) + *sph_nc(s, c, 2);
+        }
+        /* strip k starts after column x once its share is reached, keeping
+         * every strip STRIP_MIN wide and room for the strips after it */
+        if (cum * n >= total * k && x + 1 - x0[k - 1] >= STRIP_MIN &&
+            ncx - x >= (n - k) * STRIP_MIN)
+            x0[k++] = x + 1;
+    }
+    n = k;
+    x0[n] = ncx + 1;
+    return n;
+}
+
+static void wait_done(const struct strip_progress *p, int need)
+{
+    wait_row(&p->done, need);
+}
+
+/* the neighbour visits of strip k (rules 1, 2 above) */
+static void strip_visits(struct sph_state *ts, int iwhat, int kind_p1,
+                         int ini_kind_p2, int k, int n, const int *x0,
+                         struct strip_progress *prog)
+{
+    int ncx = ts->gi->ncx, ncz = ts->gi->ncz;
+    int xa = x0[k], xb = x0[k + 1] - 1;
+    for (int lz = 1; lz <= ncz; lz++) {
+        int row = (lz - 1) * ncx;
+        if (k > 0)
+            wait_done(&prog[k - 1], row + xa - 1);
+        for (int lx = xa; lx <= xb; lx++) {
+            if (k + 1 < n && lz > 1 && lx >= xb - 1)
+                wait_done(&prog[k + 1], row - ncx + xb + 2);
+            if (*sph_nc(ts, lx + row, kind_p1) > 0)
+                cell_pairs_cell(ts, iwhat, lx, lz, kind_p1, ini_kind_p2);
+            atomic_store_explicit(&prog[k].done, row + lx,
+                                  memory_order_release);
+        }
+    }
+}
+
+/* one pass (kind_p1) of neighbour and same-cell visits on the threads */
 static void pass_threads(struct sph_state *s, int iwhat, int kind_p1,
-                         int ini_kind_p2, atomic_int *row_done,
+                         int ini_kind_p2, int *x0, struct strip_progress *prog,
                          struct sph_step_r *sr_t, msph_error *err_t)
 {
-    int ncx = s->gi->ncx, ncz = s->gi->ncz, nct = s->gi->nct;
-    atomic_int next_row;
-    atomic_init(&next_row, 1);
-    for (int lz = 0; lz <= ncz; lz++)
-        atomic_init(&row_done[lz], lz == 0 ? ncx : 0);
-#pragma omp parallel num_threads(s->threads)
+    int ncx = s->gi->ncx, ncz = s->gi->ncz;
+    int n = make_strips(s, s->threads, x0);
+    for (int k = 0; k < n; k++)
+        atomic_init(&prog[k].done, 0);
+#pragma omp parallel num_threads(n)
     {
         int t = omp_get_thread_num();
         struct sph_state ts = *s;
         sr_t[t] = *s->sr;
         ts.sr = &sr_t[t];
-        for (;;) {
-            int lz = atomic_fetch_add(&next_row, 1);
-            if (lz > ncz)
-                break;
-            /* a block of cells at a time: one wait (for the block's last
-             * cell + 2) and one release per block */
-            for (int bx = 1; bx <= ncx; bx += WAVE_BLOCK) {
-                int ex = bx + WAVE_BLOCK - 1 < ncx ? bx + WAVE_BLOCK - 1 : ncx;
-                wait_row(&row_done[lz - 1], ex + 2 < ncx ? ex + 2 : ncx);
-                for (int lx = bx; lx <= ex; lx++)
-                    if (*sph_nc(&ts, lx + (lz - 1) * ncx, kind_p1) > 0)
-                        cell_pairs_cell(&ts, iwhat, lx, lz, kind_p1,
-                                        ini_kind_p2);
-                atomic_store_explicit(&row_done[lz], ex, memory_order_release);
-            }
-        }
+        strip_visits(&ts, iwhat, kind_p1, ini_kind_p2, t, n, x0, prog);
 #pragma omp barrier
-#pragma omp for schedule(dynamic, 16)
-        for (int j1 = 1; j1 <= nct; j1++)
-            if (*sph_nc(&ts, j1, kind_p1) > 0)
-                self_2d(&ts, iwhat, j1, kind_p1, ini_kind_p2);
+        for (int lz = 1; lz <= ncz; lz++)
+            for (int lx = x0[t]; lx < x0[t + 1]; lx++) {
+                int j1 = lx + (lz - 1) * ncx;
+                if (*sph_nc(&ts, j1, kind_p1) > 0)
+                    self_2d(&ts, iwhat, j1, kind_p1, ini_kind_p2);
+            }
         err_t[t] = ts.err;
         if (t == 0)
             s->threads_ran = omp_get_num_threads();
     }
-    for (int t = 0; t < s->threads; t++) {
+    for (int t = 0; t < n; t++) {
         float v = sr_t[t].visc_dt;
         s->sr->visc_dt = v > s->sr->visc_dt ? v : s->sr->visc_dt;
         if (err_t[t].status != MSPH_OK && s->err.status == MSPH_OK)
@@ -112,13 +165,15 @@ static void pass_threads(struct sph_state *s, int iwhat, int kind_p1,
 
 int cell_pairs_threads_2d(struct sph_state *s, int iwhat)
 {
-    int ncz = s->gi->ncz;
     int nthr = s->threads;
-    atomic_int *row_done = malloc((size_t)(ncz + 1) * sizeof *row_done);
+    int *x0 = malloc((size_t)(nthr + 1) * sizeof *x0);
+    struct strip_progress *prog = aligned_alloc(
+        sizeof *prog, (size_t)nthr * sizeof *prog);
     struct sph_step_r *sr_t = malloc((size_t)nthr * sizeof *sr_t);
     msph_error *err_t = malloc((size_t)nthr * sizeof *err_t);
-    if (row_done == NULL || sr_t == NULL || err_t == NULL) {
-        free(row_done);
+    if (x0 == NULL || prog == NULL || sr_t == NULL || err_t == NULL) {
+        free(x0);
+        free(prog);
         free(sr_t);
         free(err_t);
         return MSPH_ENOMEM;
@@ -126,11 +181,12 @@ int cell_pairs_threads_2d(struct sph_state *s, int iwhat)
     int fluid_only = sph_pass_fluid_only(iwhat);
     for (int kind_p1 = fluid_only ? 2 : 1; kind_p1 <= 2; kind_p1++) {
         int ini_kind_p2 = (kind_p1 == 1 || fluid_only) ? 2 : 1;
-        pass_threads(s, iwhat, kind_p1, ini_kind_p2, row_done, sr_t, err_t);
+        pass_threads(s, iwhat, kind_p1, ini_kind_p2, x0, prog, sr_t, err_t);
         if (s->ii->i_periodicOBs[0] == 1)
             ac_periodic_2d(s, iwhat, kind_p1, ini_kind_p2);
     }
-    free(row_done);
+    free(x0);
+    free(prog);
     free(sr_t);
     free(err_t);
     return MSPH_OK;
