@@ -30,6 +30,8 @@
 /* the kernels (i_kernel) and viscosities (i_viscos) implemented here */
 enum { GK_GAUSSIAN = 1, GK_QUADRATIC = 2, GK_CUBIC = 3, GK_WENDLAND = 5 };
 enum { GV_ARTIFICIAL = 1, GV_LAMINAR = 2 };
+/* 1: the Gaussian kernel takes the gather pass too (forces_gather_supported) */
+enum { GATHER_GAUSSIAN = 0 };
 /* the pair conditions of the legacy visits (cell_visit.h) */
 static const float GATHER_RR2_MIN = 1.e-18f;
 /* the alignment of the SoA arrays */
@@ -99,8 +101,11 @@ int forces_gather_supported(const struct sph_state *s)
            ii->i_kernelcorrection == SPH_KERCOR_NONE &&
            ii->iRiemannSolver == 0 &&
            (ii->i_viscos == GV_ARTIFICIAL || ii->i_viscos == GV_LAMINAR) &&
-           (k == GK_GAUSSIAN || k == GK_QUADRATIC || k == GK_CUBIC ||
-            k == GK_WENDLAND) &&
+           /* the Gaussian's expf keeps the lanes scalar: slower than the
+            * generic visits (W7: 4.0 s against 2.6 s), so not taken until
+            * a vector exponential is there (its copy is kept: W7 agrees) */
+           (k == GK_QUADRATIC || k == GK_CUBIC || k == GK_WENDLAND ||
+            (k == GK_GAUSSIAN && GATHER_GAUSSIAN)) &&
            (ii->i_periodicOBs[0] != 1 || s->gi->ncx >= 3) &&
            s->mi->i_visc_phases != 1 &&
            !snapshot_vort;

@@ -16,7 +16,8 @@
 
 /* 1 when the run's options are those the gather pass implements
  * (Dalrymple boundaries, no floating bodies, no kernel correction, no
- * Riemann solver, artificial or laminar viscosity, any kernel, tensile
+ * Riemann solver, artificial or laminar viscosity, the quadratic, cubic
+ * or Wendland kernel, tensile
  * correction on or off, no x-periodicity, no Micro-SPH per-pair
  * viscosities, not a vorticity snapshot step) and the environment
  * variable MSPH_FAST_GATHER is not "0"; otherwise 0 and the generic pair
