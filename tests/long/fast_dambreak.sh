@@ -51,7 +51,7 @@ res=$(paste "$w/exact/ENERGY" "$w/fast/ENERGY" | awk '
   END {ok = 1; for (c = 2; c <= 3; c++) {r = mx[c] - mn[c]; w[c] = 0
          for (k = 1; k <= n; k++) {d = e[c, k] - f[c, k]; if (d < 0) d = -d; if (d / r > w[c]) w[c] = d / r}
          if (w[c] > 0.05) ok = 0}
-       printf "%d %d %.4f %.4f\n", ok, n, w[2], w[3]}')
+       printf "%d %d %.2e %.2e\n", ok, n, w[2], w[3]}')
 read -r ok n wk wp <<< "$res"
 if [ "$ok" = 1 ] && [ "$n" -gt 10 ]; then pass "fast_dambreak: ENERGY kinetic and potential within 5 % of their range at all $n records (largest: kinetic $wk, potential $wp of the range)"
 else fail "fast_dambreak: ENERGY over 5 % of the range (kinetic $wk, potential $wp; $n records)"; fi
