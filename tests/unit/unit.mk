@@ -69,16 +69,16 @@ $(UT)/xz$(1)/common_layout_f.o: tests/unit/common_layout.f $(LF_INC) $(BUILD)/le
 	$(FC) -O0 -I$(BUILD)/legacy_f/xz$(1) -Ilegacy_f -c $$< -o $$@
 $(UT)/xz$(1)/test_kernels_eos: $(UT)/xz$(1)/test_kernels_eos.o \
     $(addprefix $(BUILD)/src_c/xz$(1)/,kernel_gaussian_2d.o kernel_quadratic_2d.o kernel_cubic_2d.o kernel_wendland5_2d.o eos_tait_2d.o)
-	$(CC) $(UNIT_CFLAGS) -fno-lto -o $$@ $$^ -lm
+	$(CC) $(UNIT_CFLAGS) $(OMPFLAGS) -fno-lto -o $$@ $$^ -lm
 $(UT)/xz$(1)/test_allpairs: $(UT)/xz$(1)/test_allpairs.o \
     $(filter-out %/msph_solve.o %/celij_2d.o %/self_2d.o,$(call sc_obj,$(1))) $(IO_OBJ)
-	$(CC) $(UNIT_CFLAGS) -fno-lto -o $$@ $$^ -lm
+	$(CC) $(UNIT_CFLAGS) $(OMPFLAGS) -fno-lto -o $$@ $$^ -lm
 $(UT)/xz$(1)/test_msph_allpairs: $(UT)/xz$(1)/test_msph_allpairs.o \
     $(filter-out %/msph_solve.o,$(call sc_obj,$(1))) $(IO_OBJ)
-	$(CC) $(UNIT_CFLAGS) -fno-lto -o $$@ $$^ -lm
+	$(CC) $(UNIT_CFLAGS) $(OMPFLAGS) -fno-lto -o $$@ $$^ -lm
 $(UT)/xz$(1)/test_pair_symmetry: $(UT)/xz$(1)/test_pair_symmetry.o \
     $(filter-out %/msph_solve.o,$(call sc_obj,$(1))) $(IO_OBJ)
-	$(CC) $(UNIT_CFLAGS) -fno-lto -o $$@ $$^ -lm
+	$(CC) $(UNIT_CFLAGS) $(OMPFLAGS) -fno-lto -o $$@ $$^ -lm
 $(UT)/xz$(1)/state_table: $(UT)/xz$(1)/state_table.o
 	$(CC) $(UNIT_CFLAGS) -o $$@ $$^
 $(UT)/xz$(1)/common_layout: $(UT)/xz$(1)/common_layout_f.o $(UT)/xz$(1)/common_layout_c.o \
