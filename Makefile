@@ -137,13 +137,12 @@ $(BUILD)/src_c/msph.o: src_c/msph.c | $(DEPS)
 	$(CC) $(CFLAGS) $(CDEPFLAGS) $(PROG_INC) -c $< -o $@
 
 # kind-dependent C: src_c modules, compat state files, Fortran interop.
-# The solver modules are compiled with link-time optimisation information
-# as well as ordinary code (fat LTO objects): hybrid builds link the
-# ordinary code module by module; msph optimises each kind's modules
-# together (sc_lto below).  The kernels and viscosities are inlined into
-# the pair loops by src_c/sph_combo.h, not by LTO.  LTO does not change the
-# floating-point arithmetic.
-LTOFLAGS := -flto=auto -ffat-lto-objects
+# The solver modules are ordinary objects: hybrid builds link them module
+# by module, msph merges each kind's modules into one relocatable object
+# (merged_xz* below).  The kernels and viscosities are inlined into the
+# pair loops by src_c/sph_combo.h; link-time optimisation, which compiled
+# every module twice, is not used since issue 15 (LTOFLAGS, config.mk, is
+# empty; it never changed the floating-point arithmetic).
 define xz_rules
 $(BUILD)/src_c/xz$(1)/%.o: src_c/%.c | $(DEPS)
 	@mkdir -p $$(@D)
@@ -170,11 +169,11 @@ $(eval $(call xz_rules,8))
 # libgomp into them
 $(foreach k,4 8,$(BUILD)/src_c/xz$(k)/cell_pairs_threads_2d.o $(BUILD)/src_c/xz$(k)/forces_gather_2d.o): CFLAGS += $(OMPFLAGS)
 
-# one kind's solver modules optimised together into one ordinary object
-$(BUILD)/src_c/lto_xz%.o: $(SC_NAMES:%=$(BUILD)/src_c/xz$$*/%.o) $(BUILD)/src_c/state/xz$$*/sph_state.o
-	$(CC) $(CFLAGS) -flto=auto -r -nostdlib -flinker-output=nolto-rel -o $@ $^
+# one kind's solver modules merged into one relocatable object
+$(BUILD)/src_c/merged_xz%.o: $(SC_NAMES:%=$(BUILD)/src_c/xz$$*/%.o) $(BUILD)/src_c/state/xz$$*/sph_state.o
+	$(LD) -r -o $@ $^
 
-$(BUILD)/src_c/solver_xz8.o: $(BUILD)/src_c/lto_xz8.o
+$(BUILD)/src_c/solver_xz8.o: $(BUILD)/src_c/merged_xz8.o
 	$(call xz8_merge,$<,$@)
 
 # fast mode (msph solve --fast; docs/performance.md "Fast mode"): the same
@@ -185,19 +184,19 @@ $(BUILD)/src_c/solver_xz8.o: $(BUILD)/src_c/lto_xz8.o
 define fast_rules
 $(BUILD)/src_c/fast$(1)/%.o: src_c/%.c | $(DEPS)
 	@mkdir -p $$(@D)
-	$(CC) $(FAST_CFLAGS) $(OMPFLAGS) -flto=auto $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(PORT_INC) -c $$< -o $$@
+	$(CC) $(FAST_CFLAGS) $(OMPFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(PORT_INC) -c $$< -o $$@
 $(BUILD)/src_c/fast$(1)/state/%.o: src_c/state/%.c | $(DEPS)
 	@mkdir -p $$(@D)
-	$(CC) $(FAST_CFLAGS) -flto=auto $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(STATE_INC) -c $$< -o $$@
-$(BUILD)/src_c/lto_fast$(1).o: $(SC_NAMES:%=$(BUILD)/src_c/fast$(1)/%.o) $(BUILD)/src_c/fast$(1)/state/sph_state.o
-	$(CC) $(FAST_CFLAGS) -flto=auto -r -nostdlib -flinker-output=nolto-rel -o $$@ $$^
-$(BUILD)/src_c/solver_fast$(1).o: $(BUILD)/src_c/lto_fast$(1).o
+	$(CC) $(FAST_CFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(STATE_INC) -c $$< -o $$@
+$(BUILD)/src_c/merged_fast$(1).o: $(SC_NAMES:%=$(BUILD)/src_c/fast$(1)/%.o) $(BUILD)/src_c/fast$(1)/state/sph_state.o
+	$(LD) -r -o $$@ $$^
+$(BUILD)/src_c/solver_fast$(1).o: $(BUILD)/src_c/merged_fast$(1).o
 	$$(call xz_merge,$$<,$$@,fast$(1))
 endef
 $(eval $(call fast_rules,4))
 $(eval $(call fast_rules,8))
 
-$(BIN)/msph: $(BUILD)/src_c/msph.o $(BUILD)/src_c/lto_xz4.o $(BUILD)/src_c/solver_xz8.o \
+$(BIN)/msph: $(BUILD)/src_c/msph.o $(BUILD)/src_c/merged_xz4.o $(BUILD)/src_c/solver_xz8.o \
              $(BUILD)/src_c/solver_fast4.o $(BUILD)/src_c/solver_fast8.o $(GENC_OBJ) $(COMPAT_OBJ)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(OMPFLAGS) -o $@ $^ -lm

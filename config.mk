@@ -11,9 +11,10 @@ FFLAGS    := -O2 -g -ffp-contract=off -fno-fast-math -Wall \
 CC        := gcc
 CFLAGS    := -std=c11 -O2 -g -Wall -Wextra -ffp-contract=off -fno-fast-math
 CDEPFLAGS  = -MMD -MP
-# the solver modules carry link-time optimisation information as well as
-# ordinary code (fat LTO objects): see "C port" in the Makefile
-LTOFLAGS  := -flto=auto -ffat-lto-objects
+# link-time optimisation of the solver modules: none since issue 15 (the
+# pair loops inline their kernels and viscosities through the headers;
+# LTO compiled every module twice): see "C port" in the Makefile
+LTOFLAGS  :=
 # OpenMP: the threads of the pair visits (msph --threads, --fast)
 OMPFLAGS  := -fopenmp
 # fast mode (msph solve --fast): FMA contraction and vector code for the
