@@ -4,8 +4,9 @@
 # visits), so it is judged against the rounding envelope of the real
 # SPHysics: for V1-V6 every PART frame and EPART must lie within 3 times
 # the envelope (msph-compare --envelope, x modulo the box for the
-# x-periodic V6).  And it is deterministic: the same bytes run after run
-# and for any thread count (the threads split the work, not the sums).
+# x-periodic V6).  And it is deterministic: the same bytes for any thread
+# count (the threads split the work, not the sums; run after run:
+# tests/test_fast_gather.sh).
 # Every deck of inputs/short/ must run in fast mode to the end.
 . "$(dirname "$0")/tools/common.sh"
 if [ ! -d "$REF" ]; then skip "fast_mode: $REF not found"; exit 0; fi
@@ -33,17 +34,14 @@ for d in "$w"/V*; do
   # the exact mode differs from the fast one: the fast path was taken
   if cmp -s "$REF/$v/EPART" "$d/EPART"; then fail "fast $v: EPART is the exact one: the fast build did not run"; fi
 done
-# determinism: V1 and V5 (Monaghan) again with 2 threads and with 1: same bytes
-for v in V1_dambreak_wendland_mls V5_monaghan_wendland_shepard; do
-  fast_run "$v" "$w/t2_$v" 2
-  bad=$(cmp_files "$w/$v" "$w/t2_$v" $(cd "$w/$v" && ls PART_* EPART DT ENERGY RESTART))
-  if [ -z "$bad" ]; then pass "fast $v: --threads 2 gives the bytes of --threads 1"
-  else fail "fast $v: --threads 2 differs from --threads 1 in:$bad"; fi
-  fast_run "$v" "$w/r2_$v" 2
-  bad=$(cmp_files "$w/t2_$v" "$w/r2_$v" $(cd "$w/$v" && ls PART_* EPART DT ENERGY RESTART))
-  if [ -z "$bad" ]; then pass "fast $v: a second run with 2 threads gives the same bytes"
-  else fail "fast $v: two runs with 2 threads differ in:$bad"; fi
-done
+# determinism over the thread count on V5 (Monaghan: the generic visits of
+# the fast build; the gather pass's determinism, run after run and over
+# threads, is tests/test_fast_gather.sh's)
+v=V5_monaghan_wendland_shepard
+fast_run "$v" "$w/t2_$v" 2
+bad=$(cmp_files "$w/$v" "$w/t2_$v" $(cd "$w/$v" && ls PART_* EPART DT ENERGY RESTART))
+if [ -z "$bad" ]; then pass "fast $v: --threads 2 gives the bytes of --threads 1"
+else fail "fast $v: --threads 2 differs from --threads 1 in:$bad"; fi
 # every short deck runs in fast mode
 for deck in "$REPO"/inputs/short/*.txt; do
   n=$(basename "$deck" .txt); d=$w/short_$n
