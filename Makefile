@@ -163,11 +163,13 @@ endef
 $(eval $(call xz_rules,4))
 $(eval $(call xz_rules,8))
 
-# the threads of the pair visits (cell_pairs_threads_2d.c) and of the fast
-# mode's gather force pass (forces_gather_2d.c) are OpenMP; the
-# relocatable links below (-r) must not get -fopenmp, which would copy
-# libgomp into them
-$(foreach k,4 8,$(BUILD)/src_c/xz$(k)/cell_pairs_threads_2d.o $(BUILD)/src_c/xz$(k)/forces_gather_2d.o): CFLAGS += $(OMPFLAGS)
+# the threads of the pair visits (cell_pairs_threads_2d.c), of the fast
+# mode's gather force pass (forces_gather_2d.c) and of the per-particle
+# loops (sph_loop_threads, src_c/state/sph_state.h) are OpenMP: every
+# solver module is compiled with it (a module without omp pragmas gets the
+# same code); the relocatable links below (-r) must not get -fopenmp,
+# which would copy libgomp into them
+$(foreach k,4 8,$(SC_NAMES:%=$(BUILD)/src_c/xz$(k)/%.o)): CFLAGS += $(OMPFLAGS)
 
 # one kind's solver modules merged into one relocatable object
 $(BUILD)/src_c/merged_xz%.o: $(SC_NAMES:%=$(BUILD)/src_c/xz$$*/%.o) $(BUILD)/src_c/state/xz$$*/sph_state.o

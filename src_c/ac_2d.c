@@ -26,8 +26,12 @@ void ac_2d(struct sph_state *s)
     }
     if (ii->i_kernelcorrection == SPH_KERCOR_KGC)
         ac_kgc_2d(s);
+    int ntb = sph_loop_threads(s, ii->nb - ii->nbfm);
+    int nts = sph_loop_threads(s, np - nstart + 1);
+#pragma omp parallel for num_threads(ntb) if (ntb > 1) schedule(static)
     for (int i = ii->nbfm + 1; i <= ii->nb; i++)
         ac_prepare_2d(s, i);
+#pragma omp parallel for num_threads(nts) if (nts > 1) schedule(static)
     for (int i = nstart; i <= np; i++) {
         ac_prepare_2d(s, i);
         if (ii->iRiemannSolver == 2)
@@ -47,6 +51,7 @@ void ac_2d(struct sph_state *s)
     cell_pairs_2d(s, SPH_PASS_FORCES);
 
     float eps = s->ir->eps;
+#pragma omp parallel for num_threads(nts) if (nts > 1) schedule(static)
     for (int i = nstart; i <= np; i++) {
         s->udot[i] = s->ax[i];
         s->wdot[i] = s->az[i];

@@ -9,20 +9,52 @@
 
 #include "check_limits_wrap_2d.h"
 
+/* fluid particle i is in the domain and beyond the container */
+static inline int check_limits_out(const struct sph_state *s, int i)
+{
+    const struct sph_grid_r *gr = s->gr;
+    return s->iflag[i] == 1 &&
+           (s->xp[i] > gr->xmax_container || s->xp[i] < gr->xmin_container ||
+            s->zp[i] < gr->zmin_container);
+}
+
+/* the height of the highest fluid particle (at least 0; a NaN never
+ * compares) and the number of fluid particles beyond the container, on
+ * threads: a max and a count, which no order changes.  Only the particle
+ * itself is changed when it is wrapped or parked, after its height was
+ * taken, so the scan before the changes gives the serial values. */
+static float check_limits_scan(const struct sph_state *s, int *nout)
+{
+    int nb = s->ii->nb, np = s->ii->np, out = 0;
+    int nt = sph_loop_threads(s, np - nb);
+    float zmax = 0.0f;
+#pragma omp parallel num_threads(nt) if (nt > 1)
+    {
+        float mine = 0.0f;
+#pragma omp for schedule(static) reduction(+ : out)
+        for (int i = nb + 1; i <= np; i++) {
+            if (s->zp[i] > mine)
+                mine = (float)s->zp[i];
+            out += check_limits_out(s, i);
+        }
+#pragma omp critical
+        if (mine > zmax)
+            zmax = mine;
+    }
+    *nout = out;
+    return zmax;
+}
+
 int check_limits_2d(struct sph_state *s)
 {
     const struct sph_indat_i *ii = s->ii;
     const struct sph_grid_r *gr0 = s->gr;
     int periodic = ii->i_periodicOBs[0] == 1;
-    float zmax_fluid = 0.0f;
+    int nout;
+    float zmax_fluid = check_limits_scan(s, &nout);
     int ilost = 0;
-    for (int i = ii->nb + 1; i <= ii->np; i++) {
-        if (s->zp[i] > zmax_fluid)
-            zmax_fluid = (float)s->zp[i];
-        if (s->iflag[i] != 1)
-            continue;
-        if (s->xp[i] > gr0->xmax_container || s->xp[i] < gr0->xmin_container ||
-            s->zp[i] < gr0->zmin_container) {
+    for (int i = ii->nb + 1; nout > 0 && i <= ii->np; i++) {
+        if (check_limits_out(s, i)) {
             if (periodic && s->zp[i] > gr0->zmin_container) {
                 check_limits_wrap_2d(s, i);
             } else {

@@ -10,6 +10,8 @@ void correct_2d(struct sph_state *s)
 {
     int nb = s->ii->nb, np = s->ii->np;
     const struct sph_const_r *cr = s->cr;
+    int ntf = sph_loop_threads(s, np - nb);
+#pragma omp parallel for num_threads(ntf) if (ntf > 1) schedule(static)
     for (int i = nb + 1; i <= np; i++) {
         float fl = (float)s->iflag[i];
         s->udot[i] = s->udot[i] + cr->grx * fl;
@@ -19,6 +21,7 @@ void correct_2d(struct sph_state *s)
     }
     if (s->mi->i_microsph == 1) {
         /* the Micro-SPH body force per unit mass (microsph.md 4) */
+#pragma omp parallel for num_threads(ntf) if (ntf > 1) schedule(static)
         for (int i = nb + 1; i <= np; i++) {
             float fl = (float)s->iflag[i];
             s->udot[i] = s->udot[i] + s->mr->body_fx * fl;
@@ -27,6 +30,7 @@ void correct_2d(struct sph_state *s)
     }
     if (s->ii->i_viscos != 3)
         return;
+#pragma omp parallel for num_threads(ntf) if (ntf > 1) schedule(static)
     for (int i = nb + 1; i <= np; i++) {
         float ux = s->dudx[i], uz = s->dudz[i];
         float wx = s->dwdx[i], wz = s->dwdz[i];

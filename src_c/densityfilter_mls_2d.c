@@ -14,6 +14,8 @@ int densityfilter_mls_2d(struct sph_state *s)
 {
     int nb = s->ii->nb, np = s->ii->np;
     float adh = s->cr->adh;
+    int ntf = sph_loop_threads(s, np - nb);
+#pragma omp parallel for num_threads(ntf) if (ntf > 1) schedule(static)
     for (int i = nb + 1; i <= np; i++) {
         s->pVol[i] = s->pm[i] / s->rhop[i];
         for (int k = 0; k < 6; k++)
@@ -37,6 +39,7 @@ int densityfilter_mls_2d(struct sph_state *s)
 
     cell_pairs_2d(s, SPH_PASS_MLS_DENSITY);
 
+#pragma omp parallel for num_threads(ntf) if (ntf > 1) schedule(static)
     for (int i = nb + 1; i <= np; i++) {
         s->rhop_sum[i] = s->rhop_sum[i] + s->beta0_MLS[i] * adh * s->pm[i];
         s->rhop[i] = s->rhop_sum[i];

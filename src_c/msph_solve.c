@@ -7,15 +7,25 @@
 #include "msph_solve.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
 #include "sph_state.h"
 #include "sphysics_2d.h"
 
+/* a per-particle loop takes threads from this many elements per thread
+ * (sph_loop_threads); MSPH_LOOP_MIN overrides it (tests: 1, so that the
+ * small decks take the threaded loops) */
+enum { MSPH_LOOP_MIN_DEFAULT = 1024 };
+
 struct progress {
     struct timespec start;
     double last;
+    int show;        /* the progress line */
+    int step1;       /* the step count at the end of the first step */
+    double t_step1;  /* the wall time then */
+    double t_last;   /* the wall time at the end of the last step */
 };
 
 static double seconds_since(const struct timespec *t0)
@@ -26,10 +36,18 @@ static double seconds_since(const struct timespec *t0)
            1e-9 * (double)(t.tv_nsec - t0->tv_nsec);
 }
 
+/* after every step: the step loop's clock, the progress line */
 static void show_progress(const struct sph_state *s, void *data)
 {
     struct progress *pg = data;
     double wall = seconds_since(&pg->start);
+    if (pg->step1 < 0) {
+        pg->step1 = s->si->itime;
+        pg->t_step1 = wall;
+    }
+    pg->t_last = wall;
+    if (!pg->show)
+        return;
     double t = s->sr->time, tmax = s->ir->tmax;
     int done = t >= tmax;
     if (!done && wall - pg->last < 0.5)
@@ -53,17 +71,26 @@ int msph_solve(const struct msph_solve_options *opt, msph_error *e)
     int st = sph_state_init(&s);
     s.threads = opt->threads;
     s.fast = opt->fast;
+    const char *lm = getenv("MSPH_LOOP_MIN");
+    s.loop_min = lm != NULL && atoi(lm) > 0 ? atoi(lm) : MSPH_LOOP_MIN_DEFAULT;
     if (st == MSPH_OK) {
-        struct progress pg = {.last = -1};
+        struct progress pg = {.last = -1, .show = opt->progress, .step1 = -1};
         clock_gettime(CLOCK_MONOTONIC, &pg.start);
-        st = sphysics_2d_run(&s, opt->progress ? show_progress : NULL, &pg);
-        if (st == MSPH_OK && opt->summary)
+        st = sphysics_2d_run(&s, show_progress, &pg);
+        if (st == MSPH_OK && opt->summary) {
             printf("msph: %d steps to t = %.9g s, %d particles (%d boundary), "
                    "%d PART files, %.1f s, %s mode, %d thread%s\n",
                    s.si->itime, s.sr->time, s.ii->np, s.ii->nb, s.si->ngrab,
                    seconds_since(&pg.start), opt->fast ? "fast" : "exact",
                    s.threads_ran > 1 ? s.threads_ran : 1,
                    s.threads_ran > 1 ? "s" : "");
+            /* the steps after the first, start-up and the last output
+             * excluded (the per-step cost of large decks: make bench) */
+            int later = pg.step1 < 0 ? 0 : s.si->itime - pg.step1;
+            if (later > 0)
+                printf("msph: step loop %.3f s for the %d steps after the "
+                       "first\n", pg.t_last - pg.t_step1, later);
+        }
     }
     if (st != MSPH_OK && e != NULL)
         *e = s.err;

@@ -17,6 +17,8 @@ static inline int step_first_half(struct sph_state *s, float dt_2, float *dt_p)
 {
     const struct sph_indat_i *ii = s->ii;
     int nb = ii->nb, np = ii->np;
+    int ntf = sph_loop_threads(s, np - nb), ntb = sph_loop_threads(s, nb);
+    int nts = sph_loop_threads(s, np - s->ci->nstart + 1);
     int st = forces_2d(s);
     if (st != MSPH_OK)
         return st;
@@ -28,6 +30,7 @@ static inline int step_first_half(struct sph_state *s, float dt_2, float *dt_p)
     if (s->du->ndump > 0)
         dump_keep_rates_2d(s);
 
+#pragma omp parallel for num_threads(nts) if (nts > 1) schedule(static)
     for (int i = s->ci->nstart; i <= np; i++) {
         s->xo[i] = s->xp[i];
         s->zo[i] = s->zp[i];
@@ -37,6 +40,7 @@ static inline int step_first_half(struct sph_state *s, float dt_2, float *dt_p)
         s->rhoo[i] = s->rhop[i];
         s->TEo[i] = s->TEp[i];
     }
+#pragma omp parallel for num_threads(ntf) if (ntf > 1) schedule(static)
     for (int i = nb + 1; i <= np; i++) {
         s->rhop[i] = s->rhoo[i] + dt_2 * s->rdot[i];
         s->pVol[i] = s->pm[i] / s->rhop[i];
@@ -52,6 +56,7 @@ static inline int step_first_half(struct sph_state *s, float dt_2, float *dt_p)
             si->i_DBCstep = 1;
             si->icount_DBC = 0;
             float rho0 = s->ir->rho0;
+#pragma omp parallel for num_threads(ntb) if (ntb > 1) schedule(static)
             for (int i = 1; i <= nb; i++) {
                 s->rhop[i] = s->rhoo[i] + dt_2 * s->rdot[i];
                 if (s->rhop[i] < rho0)
@@ -62,6 +67,7 @@ static inline int step_first_half(struct sph_state *s, float dt_2, float *dt_p)
             }
         }
     }
+#pragma omp parallel for num_threads(ntf) if (ntf > 1) schedule(static)
     for (int i = nb + 1; i <= np; i++) {
         s->xp[i] = s->xo[i] + dt_2 * s->xdot[i];
         s->zp[i] = s->zo[i] + dt_2 * s->zdot[i];

@@ -11,6 +11,7 @@ int step_predictor_corrector_2d(struct sph_state *s)
 {
     const struct sph_indat_i *ii = s->ii;
     int nb = ii->nb, np = ii->np;
+    int ntf = sph_loop_threads(s, np - nb), ntb = sph_loop_threads(s, nb);
     float dt_2 = 0.5f * s->ir->dt;
     s->fr->ht_FB = dt_2; /* the rigid-body half step (floating-bodies.md 6) */
     float dt_p, rho0 = s->ir->rho0;
@@ -27,12 +28,14 @@ int step_predictor_corrector_2d(struct sph_state *s)
         s->ir->dt = dt_p < dt_c ? dt_p : dt_c;
     }
 
+#pragma omp parallel for num_threads(ntf) if (ntf > 1) schedule(static)
     for (int i = nb + 1; i <= np; i++) {
         s->rhop[i] = s->rhoo[i] + dt_2 * s->rdot[i];
         s->TEp[i] = s->TEo[i] + dt_2 * s->TEdot[i];
     }
     int dbc = s->si->i_DBCstep == 1;
     if (dbc) {
+#pragma omp parallel for num_threads(ntb) if (ntb > 1) schedule(static)
         for (int i = 1; i <= nb; i++) {
             s->rhop[i] = s->rhoo[i] + dt_2 * s->rdot[i];
             if (s->rhop[i] < rho0)
@@ -40,12 +43,14 @@ int step_predictor_corrector_2d(struct sph_state *s)
             s->TEp[i] = s->TEo[i] + dt_2 * s->TEdot[i];
         }
     }
+#pragma omp parallel for num_threads(ntf) if (ntf > 1) schedule(static)
     for (int i = nb + 1; i <= np; i++) {
         s->xp[i] = s->xo[i] + dt_2 * s->xdot[i];
         s->zp[i] = s->zo[i] + dt_2 * s->zdot[i];
         s->up[i] = s->uo[i] + dt_2 * s->udot[i];
         s->wp[i] = s->wo[i] + dt_2 * s->wdot[i];
     }
+#pragma omp parallel for num_threads(ntf) if (ntf > 1) schedule(static)
     for (int i = nb + 1; i <= np; i++) {
         s->rhop[i] = 2.0f * s->rhop[i] - s->rhoo[i];
         s->pVol[i] = s->pm[i] / s->rhop[i];
@@ -53,6 +58,7 @@ int step_predictor_corrector_2d(struct sph_state *s)
         eos_update(s, i);
     }
     if (dbc) {
+#pragma omp parallel for num_threads(ntb) if (ntb > 1) schedule(static)
         for (int i = 1; i <= nb; i++) {
             s->rhop[i] = 2.0f * s->rhop[i] - s->rhoo[i];
             if (s->rhop[i] < rho0)
@@ -62,6 +68,7 @@ int step_predictor_corrector_2d(struct sph_state *s)
             eos_update(s, i);
         }
     }
+#pragma omp parallel for num_threads(ntf) if (ntf > 1) schedule(static)
     for (int i = nb + 1; i <= np; i++) {
         s->xp[i] = 2.0f * s->xp[i] - s->xo[i];
         s->zp[i] = 2.0f * s->zp[i] - s->zo[i];

@@ -18,6 +18,7 @@ int step_symplectic_2d(struct sph_state *s)
 {
     const struct sph_indat_i *ii = s->ii;
     int nb = ii->nb, np = ii->np;
+    int ntf = sph_loop_threads(s, np - nb), ntb = sph_loop_threads(s, nb);
     float dt = s->ir->dt, dt_2 = 0.5f * dt;
     s->fr->ht_FB = dt_2; /* the rigid-body half step (floating-bodies.md 6) */
     float dt_p, rho0 = s->ir->rho0;
@@ -27,6 +28,7 @@ int step_symplectic_2d(struct sph_state *s)
 
     if ((st = forces_2d(s)) != MSPH_OK)
         return st;
+#pragma omp parallel for num_threads(ntf) if (ntf > 1) schedule(static)
     for (int i = nb + 1; i <= np; i++) {
         symplectic_density(s, i, dt);
         s->pVol[i] = s->pm[i] / s->rhop[i];
@@ -34,6 +36,7 @@ int step_symplectic_2d(struct sph_state *s)
         eos_update(s, i);
     }
     if (s->si->i_DBCstep == 1) {
+#pragma omp parallel for num_threads(ntb) if (ntb > 1) schedule(static)
         for (int i = 1; i <= nb; i++) {
             symplectic_density(s, i, dt);
             if (s->rhop[i] < rho0)
@@ -43,6 +46,7 @@ int step_symplectic_2d(struct sph_state *s)
             eos_update(s, i);
         }
     }
+#pragma omp parallel for num_threads(ntf) if (ntf > 1) schedule(static)
     for (int i = nb + 1; i <= np; i++) {
         s->up[i] = s->uo[i] + dt * s->udot[i];
         s->wp[i] = s->wo[i] + dt * s->wdot[i];

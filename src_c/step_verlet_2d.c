@@ -15,6 +15,7 @@ int step_verlet_2d(struct sph_state *s)
 {
     const struct sph_indat_i *ii = s->ii;
     int nb = ii->nb, np = ii->np, nstart = s->ci->nstart;
+    int ntf = sph_loop_threads(s, np - nb), nts = sph_loop_threads(s, np - nstart + 1);
     int st = forces_2d(s);
     if (st != MSPH_OK)
         return st;
@@ -28,6 +29,7 @@ int step_verlet_2d(struct sph_state *s)
     float dt_sq2 = 0.5f * dt * dt;
     float twodt = 2.0f * dt;
 
+#pragma omp parallel for num_threads(nts) if (nts > 1) schedule(static)
     for (int i = nstart; i <= np; i++) {
         s->um1[i] = s->uo[i];
         s->wm1[i] = s->wo[i];
@@ -47,6 +49,7 @@ int step_verlet_2d(struct sph_state *s)
         mixing = 1;
         si->icount_Verlet = 0;
     }
+#pragma omp parallel for num_threads(ntf) if (ntf > 1) schedule(static)
     for (int i = nb + 1; i <= np; i++) {
         s->xp[i] = s->xo[i] + s->xdot[i] * dt + s->udot[i] * dt_sq2;
         s->zp[i] = s->zo[i] + s->zdot[i] * dt + s->wdot[i] * dt_sq2;
@@ -58,6 +61,7 @@ int step_verlet_2d(struct sph_state *s)
             s->wp[i] = s->wo[i] + s->wdot[i] * dt;
         }
     }
+#pragma omp parallel for num_threads(nts) if (nts > 1) schedule(static)
     for (int i = nstart; i <= np; i++) {
         if (!mixing) {
             s->rhop[i] = s->rhom1[i] + twodt * s->rdot[i];

@@ -6,22 +6,57 @@
 #include "variable_time_step_2d.h"
 
 #include <math.h>
+#include <omp.h>
+
+/* the running maxima of the scan: the largest |a| (ties to the later
+ * index: >=) and sound speed; NaNs never compare, so they are skipped */
+struct vts_max {
+    float fa, cs;
+    int i;
+};
+
+static inline void vts_take(struct vts_max *m, float fa, float cs, int i)
+{
+    if (fa >= m->fa) {
+        m->i = i;
+        m->fa = fa;
+    }
+    if (cs >= m->cs)
+        m->cs = cs;
+}
+
+/* the fluid scan from i1 to np.  With threads each scans one contiguous
+ * block (schedule static: thread t has the t-th block) and the blocks'
+ * maxima are taken in block order by the same rule, which gives the
+ * serial scan's values and index: the last index of the largest value */
+static struct vts_max vts_scan(const struct sph_state *s, int i1, int np)
+{
+    struct vts_max all = {-1000.0f, -1000.0f, -1000};
+    int nt = sph_loop_threads(s, np - i1 + 1);
+#pragma omp parallel num_threads(nt) if (nt > 1)
+    {
+        struct vts_max mine = all;
+#pragma omp for schedule(static) nowait
+        for (int i = i1; i <= np; i++)
+            vts_take(&mine, sqrtf(s->ax[i] * s->ax[i] + s->az[i] * s->az[i]),
+                     s->cs[i], i);
+        int n = omp_get_num_threads();
+#pragma omp for ordered schedule(static, 1)
+        for (int t = 0; t < n; t++) {
+#pragma omp ordered
+            vts_take(&all, mine.fa, mine.cs, mine.i);
+        }
+    }
+    return all;
+}
 
 void variable_time_step_2d(struct sph_state *s)
 {
     const struct sph_const_r *cr = s->cr;
-    float fa_max = -1000.0f, cs_max = -1000.0f;
-    int i_max = -1000;
     int i1 = s->ii->IBC == 1 ? s->ci->nstart : s->ii->nb + 1;
-    for (int i = i1; i <= s->ii->np; i++) {
-        float fa = sqrtf(s->ax[i] * s->ax[i] + s->az[i] * s->az[i]);
-        if (fa >= fa_max) {
-            i_max = i;
-            fa_max = fa;
-        }
-        if (s->cs[i] >= cs_max)
-            cs_max = s->cs[i];
-    }
+    struct vts_max m = vts_scan(s, i1, s->ii->np);
+    float fa_max = m.fa, cs_max = m.cs;
+    int i_max = m.i;
     if (s->fi->num_FB > 0) {
         /* the body particles: their a is a force (floating-bodies.md 2) */
         for (int i = s->ii->nbfm + 1; i <= s->ii->nb; i++) {

@@ -7,6 +7,9 @@
 # byte for byte with 3 threads, as msph does with one (test_msph_inputs).
 # The summary line must say that 3 threads ran, so a build where the
 # threaded path is not taken (or OpenMP is off) fails here.
+# MSPH_LOOP_MIN=1: the per-particle loops (sph_loop_threads,
+# src_c/state/sph_state.h) take the threads even in these small decks.
+export MSPH_LOOP_MIN=1
 . "$(dirname "$0")/tools/common.sh"
 # the command line
 w=$(tmpdir); trap 'rm -rf "$w"' EXIT

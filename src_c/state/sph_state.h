@@ -43,6 +43,9 @@ struct sph_state {
     int threads;    /* msph --threads: threads of the pair visits (0, 1: serial;
                        src_c/cell_pairs_threads_2d.h) */
     int threads_ran; /* threads of the last threaded pass (what ran) */
+    int loop_min;   /* a per-particle loop takes threads from this many
+                       elements per thread (sph_loop_threads; msph: 1024,
+                       MSPH_LOOP_MIN overrides) */
     int fast;       /* msph --fast: 1 allows the fast mode's variants, which
                        do not keep the bits (docs/performance.md) */
     msph_error err; /* the error of the last failing call */
@@ -61,6 +64,22 @@ static inline int *sph_nc(const struct sph_state *s, int c, int kind)
 static inline int *sph_cell_list(const struct sph_state *s, int c, int kind)
 {
     return &s->ibox[((kind - 1) * (s->nct_cap + 1) + c) * (s->nplink + 1)];
+}
+
+/* the threads of a per-particle loop over n elements (docs/performance.md
+ * "Per-particle loops in threads (issue 15)"): s->threads, fewer when the
+ * loop has under s->loop_min elements per thread, 1 for serial runs and
+ * hybrids (threads 0).  The loops taking it are element-wise, or reduce in
+ * an order-free way (max, min with the serial tie rule), so any thread
+ * count gives the serial bytes:
+ *   int nt = sph_loop_threads(s, n);
+ *   #pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static) */
+static inline int sph_loop_threads(const struct sph_state *s, int n)
+{
+    int t = s->threads, per = s->loop_min > 0 ? s->loop_min : 1;
+    if (t <= 1 || n < 2 * per)
+        return 1;
+    return n / per < t ? n / per : t;
 }
 
 /* an empty msph state (dynamic storage, no particles yet); MSPH_ENOMEM */
