@@ -25,17 +25,32 @@ int densityfilter_mls_2d(struct sph_state *s)
 
     cell_pairs_2d(s, SPH_PASS_MLS_MOMENTS);
 
+    /* the self term; lu_decomposition_2d fails only for a11 = 0: without
+     * such a particle the solves run on threads, with one they run in the
+     * serial order, which stops at the first and reports it */
+    int a11_zero = 0;
+#pragma omp parallel for num_threads(ntf) if (ntf > 1) schedule(static) \
+    reduction(| : a11_zero)
     for (int i = nb + 1; i <= np; i++) {
         float *a = &s->A_MLS[6 * i];
         a[0] = a[0] + adh * s->pm[i] / s->rhop[i];
-        float a11 = a[0];
+        a11_zero |= a[0] == 0.0f;
+    }
+    int ntlu = a11_zero ? 1 : ntf, st = MSPH_OK;
+    /* st: one thread's status (MSPH_OK = 0 is the identity of |) */
+#pragma omp parallel for num_threads(ntlu) if (ntlu > 1) schedule(static) \
+    reduction(| : st)
+    for (int i = nb + 1; i <= np; i++) {
+        if (st != MSPH_OK) /* the serial loop stops at the failure */
+            continue;
+        const float *a = &s->A_MLS[6 * i];
         float amat[3][3] = {
             {a[0], a[1], a[2]}, {a[1], a[3], a[4]}, {a[2], a[4], a[5]}};
-        int st = lu_decomposition_2d(s, amat, a11, i, &s->beta0_MLS[i],
-                                     &s->beta1x_MLS[i], &s->beta1z_MLS[i]);
-        if (st != MSPH_OK)
-            return st;
+        st = lu_decomposition_2d(s, amat, a[0], i, &s->beta0_MLS[i],
+                                 &s->beta1x_MLS[i], &s->beta1z_MLS[i]);
     }
+    if (st != MSPH_OK)
+        return st;
 
     cell_pairs_2d(s, SPH_PASS_MLS_DENSITY);
 

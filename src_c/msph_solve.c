@@ -22,10 +22,6 @@ enum { MSPH_LOOP_MIN_DEFAULT = 1024 };
 struct progress {
     struct timespec start;
     double last;
-    int show;        /* the progress line */
-    int step1;       /* the step count at the end of the first step */
-    double t_step1;  /* the wall time then */
-    double t_last;   /* the wall time at the end of the last step */
 };
 
 static double seconds_since(const struct timespec *t0)
@@ -36,18 +32,10 @@ static double seconds_since(const struct timespec *t0)
            1e-9 * (double)(t.tv_nsec - t0->tv_nsec);
 }
 
-/* after every step: the step loop's clock, the progress line */
 static void show_progress(const struct sph_state *s, void *data)
 {
     struct progress *pg = data;
     double wall = seconds_since(&pg->start);
-    if (pg->step1 < 0) {
-        pg->step1 = s->si->itime;
-        pg->t_step1 = wall;
-    }
-    pg->t_last = wall;
-    if (!pg->show)
-        return;
     double t = s->sr->time, tmax = s->ir->tmax;
     int done = t >= tmax;
     if (!done && wall - pg->last < 0.5)
@@ -74,9 +62,9 @@ int msph_solve(const struct msph_solve_options *opt, msph_error *e)
     const char *lm = getenv("MSPH_LOOP_MIN");
     s.loop_min = lm != NULL && atoi(lm) > 0 ? atoi(lm) : MSPH_LOOP_MIN_DEFAULT;
     if (st == MSPH_OK) {
-        struct progress pg = {.last = -1, .show = opt->progress, .step1 = -1};
+        struct progress pg = {.last = -1};
         clock_gettime(CLOCK_MONOTONIC, &pg.start);
-        st = sphysics_2d_run(&s, show_progress, &pg);
+        st = sphysics_2d_run(&s, opt->progress ? show_progress : NULL, &pg);
         if (st == MSPH_OK && opt->summary) {
             printf("msph: %d steps to t = %.9g s, %d particles (%d boundary), "
                    "%d PART files, %.1f s, %s mode, %d thread%s\n",
@@ -84,12 +72,9 @@ int msph_solve(const struct msph_solve_options *opt, msph_error *e)
                    seconds_since(&pg.start), opt->fast ? "fast" : "exact",
                    s.threads_ran > 1 ? s.threads_ran : 1,
                    s.threads_ran > 1 ? "s" : "");
-            /* the steps after the first, start-up and the last output
-             * excluded (the per-step cost of large decks: make bench) */
-            int later = pg.step1 < 0 ? 0 : s.si->itime - pg.step1;
-            if (later > 0)
-                printf("msph: step loop %.3f s for the %d steps after the "
-                       "first\n", pg.t_last - pg.t_step1, later);
+            /* the cost of the steps alone (make bench's per-pair figures) */
+            printf("msph: steps and filters %.3f s (start-up and output "
+                   "excluded)\n", s.compute_s);
         }
     }
     if (st != MSPH_OK && e != NULL)

@@ -2,10 +2,14 @@
  * step, n := n + 1, t := t + dt (the next step's dt), PART and RESTART
  * output, density filter, ENERGY and DETPART records, EPART at the end
  * (spec algorithm.md 14, file-formats.md 4; twin of
- * legacy_f/SPHYSICS_2D.f). */
+ * legacy_f/SPHYSICS_2D.f).  The steps and filters are timed
+ * (s->compute_s: msph's summary, make bench). */
+#define _POSIX_C_SOURCE 200809L /* clock_gettime */
+
 #include "sphysics_2d.h"
 
 #include <stdio.h>
+#include <time.h>
 
 #include "atomic_file.h"
 #include "densityfilter_mls_2d.h"
@@ -72,6 +76,14 @@ static int step(struct sph_state *s)
     }
 }
 
+/* the monotonic clock in seconds */
+static double clock_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
 static int filter(struct sph_state *s)
 {
     if (s->ii->i_densityFilter == 1) {
@@ -117,8 +129,10 @@ int sphysics_2d_run(struct sph_state *s, sph_progress_fn progress, void *data)
             (sr->time - ir->trec_ini) - ir->out * (float)si->ngrab >= ir->out
                 ? 1
                 : 0;
+        double t0 = clock_s();
         if ((st = step(s)) != MSPH_OK)
             return st;
+        s->compute_s += clock_s() - t0;
         float dt_used = ir->dt;
         si->itime = si->itime + 1;
         sr->time = sr->time + dt_used;
@@ -133,8 +147,10 @@ int sphysics_2d_run(struct sph_state *s, sph_progress_fn progress, void *data)
         if (ii->i_densityFilter > 0 && si->itime % ii->ndt_FilterPerform == 0) {
             if (dumping && (st = dump_state_2d(s, 1)) != MSPH_OK)
                 return st;
+            double t1 = clock_s();
             if ((st = filter(s)) != MSPH_OK)
                 return st;
+            s->compute_s += clock_s() - t1;
             if (dumping && (st = dump_state_2d(s, 2)) != MSPH_OK)
                 return st;
         } else if (dumping && (st = dump_state_2d(s, 0)) != MSPH_OK) {

@@ -46,6 +46,8 @@ struct sph_state {
     int loop_min;   /* a per-particle loop takes threads from this many
                        elements per thread (sph_loop_threads; msph: 1024,
                        MSPH_LOOP_MIN overrides) */
+    double compute_s; /* wall seconds in the steps and density filters,
+                         outputs and start-up excluded (sphysics_2d.c) */
     int fast;       /* msph --fast: 1 allows the fast mode's variants, which
                        do not keep the bits (docs/performance.md) */
     msph_error err; /* the error of the last failing call */

@@ -10,7 +10,9 @@
 # microseconds per particle-step, million pair evaluations per second (an
 # estimate from the initial and final configurations: tests/tools/count_pairs.c)
 # and the ratios of the medians against legacy_f (> 1: faster than legacy_f)
-# and against msph exact.
+# and against msph exact; for msph also nanoseconds per pair evaluation
+# from its own clock of the steps and filters (the summary line "steps and
+# filters": start-up and output excluded), comparable between sizes.
 # Checks: every exact run (msph serial and --threads 2, legacy_f in later
 # rounds) gives the same bytes as the first legacy_f run (where legacy_f can
 # run the deck; otherwise as the first msph exact run): if not, no ratio is
@@ -21,7 +23,7 @@
 set -u
 . "$(dirname "$0")/common.sh"
 . "$(dirname "$0")/count_pairs_build.sh"
-sizes=${SIZES:-5k 80k 1250k}
+sizes=${SIZES:-5k 20k 80k 1250k}
 decks=${BENCH_DECKS:-$REPO/inputs/bench}   # another folder of bench_*.txt (tests of this script)
 runs=${RUNS:-3}
 case $runs in ''|*[!0-9]*|0) echo "bench: RUNS=$runs: a positive whole number, please" >&2; exit 1 ;; esac
@@ -75,6 +77,7 @@ run_one() {
     exit 1
   fi
   read -r wall user < <(tail -1 "$w/$s/time.$p.$k")
+  comp=$(sed -n 's/^msph: steps and filters \([0-9.]*\) s.*/\1/p' "$d/solve.log")
   if [ $p = legacy_f ]; then steps=$(grep -o 'End: *[0-9]*' "$d/solve.log" | awk '{print $2}')
   else steps=$(grep -o 'msph: [0-9]* steps' "$d/solve.log" | awk '{print $2}'); fi
   [ -n "$steps" ] || steps=$(awk 'NR == 1 {print $1}' "$d/RESTART")
@@ -122,7 +125,7 @@ for s in $sizes; do
   [ ${#order[@]} -gt 0 ] || die "bench_$s.txt: no program can run it"
   ref=${order[0]}   # legacy_f where it runs, else msph exact
   case $ref in legacy_f|exact) ;; *) die "bench_$s.txt: neither legacy_f nor msph exact runs it" ;; esac
-  declare -A W=() U=() S=()
+  declare -A W=() U=() S=() C=()
   differ="" fastnd=""
   for k in $(seq 1 "$runs"); do
     seq_k=("${order[@]}")
@@ -130,6 +133,7 @@ for s in $sizes; do
     for p in "${seq_k[@]}"; do
       run_one "$s" "$p" "$k"
       W[$p]="${W[$p]:-} $wall"; U[$p]="${U[$p]:-} $user"; [ "$k" = 1 ] && S[$p]=$steps
+      [ -n "$comp" ] && C[$p]="${C[$p]:-} $comp"
     done
     # the checks of this round; the first round's folders of the exact
     # reference and of fast -t 1 are kept as the references
@@ -194,6 +198,7 @@ for s in $sizes; do
     if [ "${avail[$p]}" = 0 ]; then rows+=("$(printf '%-6s|%8s|%6s| %-16s| %s' "$s" "$np" "" "${label[$p]}" "n/a (not built)")"); continue; fi
     if [ $p = legacy_f ] && [ $legacy_ok = 0 ]; then rows+=("$(printf '%-6s|%8s|%6s| %-16s| %s' "$s" "$np" "" "${label[$p]}" "cannot run (npar limit $npar)")"); continue; fi
     mw=$(median ${W[$p]}); mu=$(median ${U[$p]}); st=${S[$p]}
+    mc=-; [ -n "${C[$p]:-}" ] && mc=$(median ${C[$p]})
     rl="-"; rlu="-"; re="-"
     [ -n "$lw" ] && rl=$(awk -v a="$lw" -v b="$mw" 'BEGIN {printf "%.3f", a / b}') && rlu=$(awk -v a="$lu" -v b="$mu" 'BEGIN {printf "%.3f", a / b}')
     [ -n "$ew" ] && re=$(awk -v a="$ew" -v b="$mw" 'BEGIN {printf "%.3f", a / b}')
@@ -201,20 +206,22 @@ for s in $sizes; do
     [ -n "$differ" ] && rat="outputs differ: no ratio"
     [ -n "$fastnd" ] && [[ $p == fast_* ]] && rat="not deterministic: no ratio"
     rows+=("$(awk -v s="$s" -v n="$np" -v st="$st" -v l="${label[$p]}" -v mw="$mw" -v mu="$mu" -v ppe="$ppe" -v ev="$evals" \
-                  -v rat="$rat" 'BEGIN {
-      printf "%-6s|%8d|%6d| %-16s|%8.2f |%8.2f |%8.3f |%8.3f |%8.1f |%8.1f | %s",
-             s, n, st, l, mw, mu, 1e6 * mw / (n * st), 1e6 * mu / (n * st), ppe * ev * st / mw / 1e6, ppe * ev * st / mu / 1e6, rat}')")
+                  -v rat="$rat" -v mc="$mc" 'BEGIN {
+      npp = mc == "-" ? "      -" : sprintf("%7.1f", 1e9 * mc / (ppe * ev * st))
+      printf "%-6s|%8d|%6d| %-16s|%8.2f |%8.2f |%8.3f |%8.3f |%8.1f |%8.1f | %s | %s",
+             s, n, st, l, mw, mu, 1e6 * mw / (n * st), 1e6 * mu / (n * st), ppe * ev * st / mw / 1e6, ppe * ev * st / mu / 1e6, npp, rat}')")
   done
-  unset W U S
+  unset W U S C
 done
 
 echo
-echo "size  |particles| steps| program         | wall s  | user s  |us/p-step|us/p-step| M pair eval/s     | ratio vs legacy_f | ratio vs"
-echo "      |         |      |                 | median  | median  |  (wall) |  (user) |  (wall) |  (user) | wall  | user  | exact (wall)"
+echo "size  |particles| steps| program         | wall s  | user s  |us/p-step|us/p-step| M pair eval/s     | ns/pair | ratio vs legacy_f | ratio vs"
+echo "      |         |      |                 | median  | median  |  (wall) |  (user) |  (wall) |  (user) | (steps) | wall  | user  | exact (wall)"
 printf '%s\n' "${rows[@]}"
 echo
 printf '%s\n' "${notes[@]}"
 echo "medians of $runs alternating rounds; ratios: the other program's median / this one's (> 1: this one is faster);"
+echo "ns/pair (steps): msph's clock of its steps and filters (start-up and output excluded; its summary line) / the estimated pair evaluations, median"
 echo "M pair eval/s: the estimated pair evaluations of the run (pairs per force evaluation x force evaluations per step x steps) / median wall or user time"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load average before $load_before, after $(cut -d' ' -f1-3 /proc/loadavg)"
 [ $bad = 0 ] || { echo "bench: a check failed (above)" >&2; exit 1; }
