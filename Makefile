@@ -10,7 +10,7 @@
 #   make bindings        write the generated Fortran bindings (build/compat/bind/gen/)
 #   make hybrid PORTED="a b"   legacy_f with those modules from src_c
 #   make bench           the speed table: legacy_f and msph (exact, threads, fast) on
-#                        inputs/bench (SIZES="5k 80k 1250k", RUNS=3; docs/performance.md)
+#                        inputs/bench (SIZES="5k 20k 80k 1250k", RUNS=3; docs/performance.md)
 #   make test-sanitize   the C tests under AddressSanitizer + UBSan
 #   make test-long       the long checks: the full Case1 through legacy_f and msph,
 #                        the fast mode against the exact one over 1 s of dam break

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # bench.sh -- (make bench) the speed table of issue 15 item 4 (docs/performance.md):
 # the dam-break bench decks inputs/bench/bench_$SIZE.txt (SIZES, default
-# "5k 80k 1250k"; inputs/bench/README.md) through legacy_f's SPHYSICS_2D,
+# "5k 20k 80k 1250k"; inputs/bench/README.md) through legacy_f's SPHYSICS_2D,
 # msph solve (exact), msph solve --threads 2, msph solve --fast --threads 1
 # and msph solve --fast --threads 2; $RUNS (default 3) rounds, each program
 # once per round on a fresh copy of the generated folder, in alternating
