@@ -15,9 +15,12 @@
 #include "sphysics_2d.h"
 
 /* a per-particle loop takes threads from this many elements per thread
- * (sph_loop_threads); MSPH_LOOP_MIN overrides it (tests: 1, so that the
- * small decks take the threaded loops) */
-enum { MSPH_LOOP_MIN_DEFAULT = 1024 };
+ * (sph_loop_threads): a shorter loop takes a few microseconds, not much
+ * more than waking the threads, and on a machine with fewer free cores
+ * than threads every parallel region can wait a time slice for a thread
+ * (docs/performance.md); MSPH_LOOP_MIN overrides it (tests: 1, so that
+ * the small decks take the threaded loops) */
+enum { MSPH_LOOP_MIN_DEFAULT = 4096 };
 
 struct progress {
     struct timespec start;

@@ -44,7 +44,7 @@ struct sph_state {
                        src_c/cell_pairs_threads_2d.h) */
     int threads_ran; /* threads of the last threaded pass (what ran) */
     int loop_min;   /* a per-particle loop takes threads from this many
-                       elements per thread (sph_loop_threads; msph: 1024,
+                       elements per thread (sph_loop_threads; msph: 4096,
                        MSPH_LOOP_MIN overrides) */
     double compute_s; /* wall seconds in the steps and density filters,
                          outputs and start-up excluded (sphysics_2d.c) */
