@@ -28,52 +28,60 @@ int step_predictor_corrector_2d(struct sph_state *s)
         s->ir->dt = dt_p < dt_c ? dt_p : dt_c;
     }
 
-#pragma omp parallel for num_threads(ntf) if (ntf > 1) schedule(static)
-    for (int i = nb + 1; i <= np; i++) {
-        s->rhop[i] = s->rhoo[i] + dt_2 * s->rdot[i];
-        s->TEp[i] = s->TEo[i] + dt_2 * s->TEdot[i];
-    }
+    /* the loops below in one parallel region without waits: each loop's
+     * particles are its own, and loops over the same range with the
+     * static schedule give every thread the same particles (OpenMP), so
+     * a thread reads only what it wrote itself */
     int dbc = s->si->i_DBCstep == 1;
-    if (dbc) {
-#pragma omp parallel for num_threads(ntb) if (ntb > 1) schedule(static)
-        for (int i = 1; i <= nb; i++) {
+    int nt = ntf > ntb ? ntf : ntb;
+#pragma omp parallel num_threads(nt) if (nt > 1)
+    {
+#pragma omp for schedule(static) nowait
+        for (int i = nb + 1; i <= np; i++) {
             s->rhop[i] = s->rhoo[i] + dt_2 * s->rdot[i];
-            if (s->rhop[i] < rho0)
-                s->rhop[i] = rho0;
             s->TEp[i] = s->TEo[i] + dt_2 * s->TEdot[i];
         }
-    }
-#pragma omp parallel for num_threads(ntf) if (ntf > 1) schedule(static)
-    for (int i = nb + 1; i <= np; i++) {
-        s->xp[i] = s->xo[i] + dt_2 * s->xdot[i];
-        s->zp[i] = s->zo[i] + dt_2 * s->zdot[i];
-        s->up[i] = s->uo[i] + dt_2 * s->udot[i];
-        s->wp[i] = s->wo[i] + dt_2 * s->wdot[i];
-    }
-#pragma omp parallel for num_threads(ntf) if (ntf > 1) schedule(static)
-    for (int i = nb + 1; i <= np; i++) {
-        s->rhop[i] = 2.0f * s->rhop[i] - s->rhoo[i];
-        s->pVol[i] = s->pm[i] / s->rhop[i];
-        s->TEp[i] = 2.0f * s->TEp[i] - s->TEo[i];
-        eos_update(s, i);
-    }
-    if (dbc) {
-#pragma omp parallel for num_threads(ntb) if (ntb > 1) schedule(static)
-        for (int i = 1; i <= nb; i++) {
+        if (dbc) {
+#pragma omp for schedule(static) nowait
+            for (int i = 1; i <= nb; i++) {
+                s->rhop[i] = s->rhoo[i] + dt_2 * s->rdot[i];
+                if (s->rhop[i] < rho0)
+                    s->rhop[i] = rho0;
+                s->TEp[i] = s->TEo[i] + dt_2 * s->TEdot[i];
+            }
+        }
+#pragma omp for schedule(static) nowait
+        for (int i = nb + 1; i <= np; i++) {
+            s->xp[i] = s->xo[i] + dt_2 * s->xdot[i];
+            s->zp[i] = s->zo[i] + dt_2 * s->zdot[i];
+            s->up[i] = s->uo[i] + dt_2 * s->udot[i];
+            s->wp[i] = s->wo[i] + dt_2 * s->wdot[i];
+        }
+#pragma omp for schedule(static) nowait
+        for (int i = nb + 1; i <= np; i++) {
             s->rhop[i] = 2.0f * s->rhop[i] - s->rhoo[i];
-            if (s->rhop[i] < rho0)
-                s->rhop[i] = rho0;
             s->pVol[i] = s->pm[i] / s->rhop[i];
             s->TEp[i] = 2.0f * s->TEp[i] - s->TEo[i];
             eos_update(s, i);
         }
-    }
-#pragma omp parallel for num_threads(ntf) if (ntf > 1) schedule(static)
-    for (int i = nb + 1; i <= np; i++) {
-        s->xp[i] = 2.0f * s->xp[i] - s->xo[i];
-        s->zp[i] = 2.0f * s->zp[i] - s->zo[i];
-        s->up[i] = 2.0f * s->up[i] - s->uo[i];
-        s->wp[i] = 2.0f * s->wp[i] - s->wo[i];
+        if (dbc) {
+#pragma omp for schedule(static) nowait
+            for (int i = 1; i <= nb; i++) {
+                s->rhop[i] = 2.0f * s->rhop[i] - s->rhoo[i];
+                if (s->rhop[i] < rho0)
+                    s->rhop[i] = rho0;
+                s->pVol[i] = s->pm[i] / s->rhop[i];
+                s->TEp[i] = 2.0f * s->TEp[i] - s->TEo[i];
+                eos_update(s, i);
+            }
+        }
+#pragma omp for schedule(static) nowait
+        for (int i = nb + 1; i <= np; i++) {
+            s->xp[i] = 2.0f * s->xp[i] - s->xo[i];
+            s->zp[i] = 2.0f * s->zp[i] - s->zo[i];
+            s->up[i] = 2.0f * s->up[i] - s->uo[i];
+            s->wp[i] = 2.0f * s->wp[i] - s->wo[i];
+        }
     }
     movingobjects_2d(s, 2);
     return MSPH_OK;
