@@ -31,11 +31,12 @@ static inline void vts_take(struct vts_max *m, float fa, float cs, int i)
  * serial scan's values and index: the last index of the largest value */
 static struct vts_max vts_scan(const struct sph_state *s, int i1, int np)
 {
-    struct vts_max all = {-1000.0f, -1000.0f, -1000};
+    const struct vts_max none = {-1000.0f, -1000.0f, -1000};
+    struct vts_max all = none;
     int nt = sph_loop_threads(s, np - i1 + 1);
 #pragma omp parallel num_threads(nt) if (nt > 1)
     {
-        struct vts_max mine = all;
+        struct vts_max mine = none;
 #pragma omp for schedule(static) nowait
         for (int i = i1; i <= np; i++)
             vts_take(&mine, sqrtf(s->ax[i] * s->ax[i] + s->az[i] * s->az[i]),
