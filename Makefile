@@ -176,19 +176,28 @@ $(BUILD)/src_c/merged_xz%.o: $(SC_NAMES:%=$(BUILD)/src_c/xz$$*/%.o) $(BUILD)/src
 $(BUILD)/src_c/solver_xz8.o: $(BUILD)/src_c/merged_xz8.o
 	$(call xz8_merge,$<,$@)
 
-# fast mode (msph solve --fast; docs/performance.md "Fast mode"): the same
-# solver sources compiled a third and fourth time, per XZ kind, with
-# FAST_CFLAGS (config.mk: FMA contraction, vector code for this machine),
-# optimised together and merged with the suffixes _fast4, _fast8.  Not
-# byte-identical: judged against the rounding envelope (tests/test_fast_mode.sh).
+# fast mode (msph solve --fast; docs/performance.md "Fast mode"): per XZ
+# kind, the modules of FAST_NAMES (the gather force pass and the
+# per-particle loops, where the fast mode spends its time) compiled a
+# second time with FAST_CFLAGS (config.mk: FMA contraction, vector code for
+# this machine), merged with the exact build's objects of every other
+# module (the pair visits the gather pass does not replace, the Micro-SPH
+# passes, the readers: they run as in the exact mode, with the fast mode's
+# state) and renamed with the suffix _fast4 or _fast8.  Not byte-identical:
+# judged against the rounding envelope (tests/test_fast_mode.sh).  The
+# other modules are not compiled again: two full solver builds less.
+FAST_NAMES := forces_gather_2d cell_pairs_2d cell_pairs_threads_2d ac_2d ac_prepare_2d \
+              eos_tait_2d divide_2d correct_2d check_limits_2d check_limits_wrap_2d \
+              variable_time_step_2d step_predictor_corrector_2d step_symplectic_2d \
+              step_verlet_2d densityfilter_shepard_2d densityfilter_mls_2d \
+              lu_decomposition_2d pre_celij_mls_2d pre_self_mls_2d \
+              pre_celij_shepard_2d pre_self_shepard_2d
 define fast_rules
 $(BUILD)/src_c/fast$(1)/%.o: src_c/%.c | $(DEPS)
 	@mkdir -p $$(@D)
 	$(CC) $(FAST_CFLAGS) $(OMPFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(PORT_INC) -c $$< -o $$@
-$(BUILD)/src_c/fast$(1)/state/%.o: src_c/state/%.c | $(DEPS)
-	@mkdir -p $$(@D)
-	$(CC) $(FAST_CFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(STATE_INC) -c $$< -o $$@
-$(BUILD)/src_c/merged_fast$(1).o: $(SC_NAMES:%=$(BUILD)/src_c/fast$(1)/%.o) $(BUILD)/src_c/fast$(1)/state/sph_state.o
+$(BUILD)/src_c/merged_fast$(1).o: $(FAST_NAMES:%=$(BUILD)/src_c/fast$(1)/%.o) \
+        $(patsubst %,$(BUILD)/src_c/xz$(1)/%.o,$(filter-out $(FAST_NAMES),$(SC_NAMES))) $(BUILD)/src_c/state/xz$(1)/sph_state.o
 	$(LD) -r -o $$@ $$^
 $(BUILD)/src_c/solver_fast$(1).o: $(BUILD)/src_c/merged_fast$(1).o
 	$$(call xz_merge,$$<,$$@,fast$(1))
