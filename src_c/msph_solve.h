@@ -2,7 +2,8 @@
  * counterpart of SPHYSICS_2D.  The solver modules exist once per XZ kind
  * (Makefile): msph_solve is the single-precision build, msph_solve_xz8
  * the double-precision one; msph.c chooses from precision_kind.2D.  The
- * fast mode is a third and fourth build (suffixes _fast4, _fast8). */
+ * fast mode is a third and fourth copy (suffixes _fast4, _fast8), its hot
+ * modules compiled with FAST_CFLAGS (Makefile FAST_NAMES). */
 #ifndef MSPH_MSPH_SOLVE_H
 #define MSPH_MSPH_SOLVE_H
 
