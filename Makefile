@@ -184,7 +184,7 @@ $(BUILD)/src_c/solver_xz8.o: $(BUILD)/src_c/merged_xz8.o
 define fast_rules
 $(BUILD)/src_c/fast$(1)/%.o: src_c/%.c | $(DEPS)
 	@mkdir -p $$(@D)
-	$(CC) $(FAST_CFLAGS) $(OMPFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(PORT_INC) -c $$< -o $$@
+	$(CC) $(FAST_CFLAGS) $(OMPFLAGS) $$(TARGET_CFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(PORT_INC) -c $$< -o $$@
 $(BUILD)/src_c/fast$(1)/state/%.o: src_c/state/%.c | $(DEPS)
 	@mkdir -p $$(@D)
 	$(CC) $(FAST_CFLAGS) $(CDEPFLAGS) -DMSPH_XZ_KIND=$(1) $(STATE_INC) -c $$< -o $$@
@@ -196,10 +196,18 @@ endef
 $(eval $(call fast_rules,4))
 $(eval $(call fast_rules,8))
 
+# the exact checkpoint (msph solve --checkpoint, --resume;
+# docs/checkpoint.md) writes HDF5: only msph_checkpoint.c includes it, and
+# only msph links it
+HDF5_CFLAGS = $(shell pkg-config --cflags hdf5)
+HDF5_LIBS   = $(shell pkg-config --libs hdf5)
+$(foreach b,xz4 xz8,$(BUILD)/src_c/$(b)/msph_checkpoint.o): CFLAGS += $(HDF5_CFLAGS)
+$(foreach b,fast4 fast8,$(BUILD)/src_c/$(b)/msph_checkpoint.o): TARGET_CFLAGS += $(HDF5_CFLAGS)
+
 $(BIN)/msph: $(BUILD)/src_c/msph.o $(BUILD)/src_c/merged_xz4.o $(BUILD)/src_c/solver_xz8.o \
              $(BUILD)/src_c/solver_fast4.o $(BUILD)/src_c/solver_fast8.o $(GENC_OBJ) $(COMPAT_OBJ)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(OMPFLAGS) -o $@ $^ -lm
+	$(CC) $(CFLAGS) $(OMPFLAGS) -o $@ $^ $(HDF5_LIBS) -lm
 
 # ---------------------------------------------------------------- hybrid
 # A module is a legacy_f routine with a C twin of the same name in lower

@@ -33,7 +33,14 @@ static void usage(FILE *f)
             "               --fast        fast mode: FMA and vector code, "
             "not byte-identical\n"
             "                             (judged against the rounding "
-            "envelope: docs/performance.md)\n");
+            "envelope: docs/performance.md)\n"
+            "               --checkpoint  write CHECKPOINT.h5, the whole "
+            "binary state, with each\n"
+            "                             PART file (docs/checkpoint.md)\n"
+            "solve:         --resume      continue from CHECKPOINT.h5 "
+            "byte-identically to the\n"
+            "                             uninterrupted run (keeps "
+            "checkpointing); not with --fast\n");
 }
 
 static int report(const msph_error *e)
@@ -71,6 +78,8 @@ struct run_options {
     int quiet;   /* no progress line, no summary */
     int threads; /* --threads N */
     int fast;    /* --fast */
+    int checkpoint; /* --checkpoint */
+    int resume;     /* --resume */
 };
 
 /* the solver build of the run: XZ kind x exact or fast (Makefile) */
@@ -83,7 +92,9 @@ static int solve_here(const struct run_options *ro, msph_error *e)
     struct msph_solve_options opt = {.progress = !ro->quiet && isatty(2),
                                      .summary = !ro->quiet,
                                      .threads = ro->threads,
-                                     .fast = ro->fast};
+                                     .fast = ro->fast,
+                                     .checkpoint = ro->checkpoint,
+                                     .resume = ro->resume};
     if (ro->fast)
         return kind == 8 ? msph_solve_fast8(&opt, e)
                          : msph_solve_fast4(&opt, e);
@@ -274,6 +285,12 @@ int main(int argc, char **argv)
         } else if (strcmp(argv[k], "--fast") == 0) {
             ro.fast = 1;
             solver_opts = 1;
+        } else if (strcmp(argv[k], "--checkpoint") == 0) {
+            ro.checkpoint = 1;
+            solver_opts = 1;
+        } else if (strcmp(argv[k], "--resume") == 0) {
+            ro.resume = 1;
+            solver_opts = 1;
         } else if (strcmp(argv[k], "--threads") == 0) {
             if (k + 1 >= argc || !parse_threads(argv[k + 1], &ro.threads)) {
                 fprintf(stderr,
@@ -292,6 +309,16 @@ int main(int argc, char **argv)
             usage(stderr);
             return 2;
         }
+    }
+    if (ro.fast && (ro.checkpoint || ro.resume)) {
+        fprintf(stderr, "msph: --checkpoint and --resume are exact-mode "
+                        "options: not with --fast\n");
+        return 2;
+    }
+    if (ro.resume && strcmp(cmd, "solve") != 0) {
+        fprintf(stderr, "msph: --resume continues a run in its folder: "
+                        "`msph solve --resume` there\n");
+        return 2;
     }
     int st;
     if (strcmp(cmd, "gen") == 0 && deck != NULL && folder == NULL &&

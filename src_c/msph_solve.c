@@ -10,6 +10,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "msph_checkpoint.h"
 #include "sph_state.h"
 #include "sphysics_2d.h"
 
@@ -56,7 +57,13 @@ int msph_solve(const struct msph_solve_options *opt, msph_error *e)
     if (st == MSPH_OK) {
         struct progress pg = {.last = -1};
         clock_gettime(CLOCK_MONOTONIC, &pg.start);
-        st = sphysics_2d_run(&s, opt->progress ? show_progress : NULL, &pg);
+        struct sph_run_hooks hooks = {
+            .progress = opt->progress ? show_progress : NULL,
+            .resume = opt->resume ? msph_checkpoint_resume : NULL,
+            .snapshot = opt->checkpoint || opt->resume ? msph_checkpoint_write
+                                                      : NULL,
+            .data = &pg};
+        st = sphysics_2d_run(&s, &hooks);
         if (st == MSPH_OK && opt->summary)
             printf("msph: %d steps to t = %.9g s, %d particles (%d boundary), "
                    "%d PART files, %.1f s, %s mode, %d thread%s\n",

@@ -16,6 +16,8 @@ struct msph_solve_options {
     int summary;  /* 1: one summary line on stdout at the end */
     int threads;  /* threads of the pair visits (0, 1: serial) */
     int fast;     /* 1: the fast mode (msph_solve_fast4, msph_solve_fast8) */
+    int checkpoint; /* 1: CHECKPOINT.h5 with each PART file (msph_checkpoint.h) */
+    int resume;     /* 1: continue from CHECKPOINT.h5 (and keep writing it) */
 };
 
 /* runs the solver in the current folder; MSPH_OK or an error with *e */

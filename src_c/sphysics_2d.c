@@ -81,15 +81,14 @@ static int filter(struct sph_state *s)
     return densityfilter_mls_2d(s);
 }
 
-int sphysics_2d_run(struct sph_state *s, sph_progress_fn progress, void *data)
+/* the start-up after getdata_2D: counters, ENERGY's first record, the
+ * cell lists, DT and MovingBodyHistory.out */
+static int start_up(struct sph_state *s)
 {
-    int st = getdata_2d(s);
-    if (st != MSPH_OK)
-        return st;
     struct sph_step_i *si = s->si;
     struct sph_step_r *sr = s->sr;
     const struct sph_indat_i *ii = s->ii;
-    const struct sph_indat_r *ir = s->ir;
+    int st;
     si->nlost = 0;
     sr->E_acc = 0.0f;
     sr->D_acc = 0.0f;
@@ -107,8 +106,24 @@ int sphysics_2d_run(struct sph_state *s, sph_progress_fn progress, void *data)
         st = create_file(s, "DT", "a", NULL);
     else
         st = create_file(s, "DT", "w", "time dt1 dt2 dt_new");
-    if (st != MSPH_OK ||
-        (st = create_file(s, "MovingBodyHistory.out", "w", NULL)) != MSPH_OK)
+    if (st != MSPH_OK)
+        return st;
+    return create_file(s, "MovingBodyHistory.out", "w", NULL);
+}
+
+int sphysics_2d_run(struct sph_state *s, const struct sph_run_hooks *hooks)
+{
+    static const struct sph_run_hooks none;
+    const struct sph_run_hooks *h = hooks != NULL ? hooks : &none;
+    int st = getdata_2d(s);
+    if (st != MSPH_OK)
+        return st;
+    struct sph_step_i *si = s->si;
+    struct sph_step_r *sr = s->sr;
+    const struct sph_indat_i *ii = s->ii;
+    const struct sph_indat_r *ir = s->ir;
+    st = h->resume != NULL ? h->resume(s) : start_up(s);
+    if (st != MSPH_OK)
         return st;
 
     while (sr->time < ir->tmax) {
@@ -156,13 +171,16 @@ int sphysics_2d_run(struct sph_state *s, sph_progress_fn progress, void *data)
                 return st;
             sr->D_acc = 0.0f;
         }
-        if (progress != NULL)
-            progress(s, data);
+        if (si->iSnapshot == 1 && h->snapshot != NULL &&
+            (st = h->snapshot(s)) != MSPH_OK)
+            return st;
+        if (h->progress != NULL)
+            h->progress(s, h->data);
     }
     return poute_2d(s, 3);
 }
 
 int sphysics_2d(struct sph_state *s)
 {
-    return sphysics_2d_run(s, NULL, NULL);
+    return sphysics_2d_run(s, NULL);
 }

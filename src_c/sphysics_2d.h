@@ -14,7 +14,19 @@ typedef void (*sph_progress_fn)(const struct sph_state *s, void *data);
  * stay intact. */
 int sphysics_2d(struct sph_state *s);
 
-/* the same with a progress callback */
-int sphysics_2d_run(struct sph_state *s, sph_progress_fn progress, void *data);
+/* what a program adds to the run (msph_solve.c); every member may be NULL */
+struct sph_run_hooks {
+    sph_progress_fn progress; /* after every step */
+    /* after getdata_2D, in place of the start-up (ENERGY, cell lists, DT,
+     * MovingBodyHistory.out): restores a saved state (msph --resume) */
+    int (*resume)(struct sph_state *s);
+    /* at the end of every step that wrote a PART file, after its ENERGY
+     * and DETPART records (msph --checkpoint) */
+    int (*snapshot)(struct sph_state *s);
+    void *data; /* passed to progress */
+};
+
+/* the same with the hooks (NULL: none) */
+int sphysics_2d_run(struct sph_state *s, const struct sph_run_hooks *hooks);
 
 #endif /* MSPH_SPHYSICS_2D_H */
