@@ -2,13 +2,16 @@
  * optional progress line (simulated time of tmax, steps, particles, wall
  * time, ETA).  Compiled per XZ kind; the kind-8 build's symbols get the
  * suffix _xz8 (Makefile), which gives msph_solve_xz8. */
-#define _POSIX_C_SOURCE 200809L /* clock_gettime */
+#define _POSIX_C_SOURCE 200809L /* clock_gettime, kill */
 
 #include "msph_solve.h"
 
+#include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "msph_checkpoint.h"
 #include "sph_state.h"
@@ -17,7 +20,31 @@
 struct progress {
     struct timespec start;
     double last;
+    int show;             /* 1: the progress line */
+    int checkpoints;      /* checkpoints written by this process */
+    int kill_before;      /* MSPH_TEST_KILL_BEFORE_CHECKPOINT (0: none) */
 };
+
+/* the snapshot hook of --checkpoint.  For tests only, the environment
+ * variable MSPH_TEST_KILL_BEFORE_CHECKPOINT=k makes the process kill itself
+ * (SIGKILL, as kill -9 does) where it would write its k-th checkpoint:
+ * after that step's PART, DT, RESTART and ENERGY output, before the
+ * checkpoint, the place a resume must cut the appended files back from */
+static int snapshot(struct sph_state *s, void *data)
+{
+    struct progress *pg = data;
+    if (++pg->checkpoints == pg->kill_before) {
+        fflush(NULL);
+        kill(getpid(), SIGKILL);
+    }
+    return msph_checkpoint_write(s);
+}
+
+static int resume(struct sph_state *s, void *data)
+{
+    (void)data;
+    return msph_checkpoint_resume(s);
+}
 
 static double seconds_since(const struct timespec *t0)
 {
@@ -30,6 +57,8 @@ static double seconds_since(const struct timespec *t0)
 static void show_progress(const struct sph_state *s, void *data)
 {
     struct progress *pg = data;
+    if (!pg->show)
+        return;
     double wall = seconds_since(&pg->start);
     double t = s->sr->time, tmax = s->ir->tmax;
     int done = t >= tmax;
@@ -55,13 +84,15 @@ int msph_solve(const struct msph_solve_options *opt, msph_error *e)
     s.threads = opt->threads;
     s.fast = opt->fast;
     if (st == MSPH_OK) {
-        struct progress pg = {.last = -1};
+        const char *kb = getenv("MSPH_TEST_KILL_BEFORE_CHECKPOINT");
+        struct progress pg = {.last = -1,
+                              .show = opt->progress,
+                              .kill_before = kb != NULL ? atoi(kb) : 0};
         clock_gettime(CLOCK_MONOTONIC, &pg.start);
         struct sph_run_hooks hooks = {
             .progress = opt->progress ? show_progress : NULL,
-            .resume = opt->resume ? msph_checkpoint_resume : NULL,
-            .snapshot = opt->checkpoint || opt->resume ? msph_checkpoint_write
-                                                      : NULL,
+            .resume = opt->resume ? resume : NULL,
+            .snapshot = opt->checkpoint || opt->resume ? snapshot : NULL,
             .data = &pg};
         st = sphysics_2d_run(&s, &hooks);
         if (st == MSPH_OK && opt->summary)

@@ -122,7 +122,7 @@ int sphysics_2d_run(struct sph_state *s, const struct sph_run_hooks *hooks)
     struct sph_step_r *sr = s->sr;
     const struct sph_indat_i *ii = s->ii;
     const struct sph_indat_r *ir = s->ir;
-    st = h->resume != NULL ? h->resume(s) : start_up(s);
+    st = h->resume != NULL ? h->resume(s, h->data) : start_up(s);
     if (st != MSPH_OK)
         return st;
 
@@ -172,7 +172,7 @@ int sphysics_2d_run(struct sph_state *s, const struct sph_run_hooks *hooks)
             sr->D_acc = 0.0f;
         }
         if (si->iSnapshot == 1 && h->snapshot != NULL &&
-            (st = h->snapshot(s)) != MSPH_OK)
+            (st = h->snapshot(s, h->data)) != MSPH_OK)
             return st;
         if (h->progress != NULL)
             h->progress(s, h->data);

@@ -19,11 +19,11 @@ struct sph_run_hooks {
     sph_progress_fn progress; /* after every step */
     /* after getdata_2D, in place of the start-up (ENERGY, cell lists, DT,
      * MovingBodyHistory.out): restores a saved state (msph --resume) */
-    int (*resume)(struct sph_state *s);
+    int (*resume)(struct sph_state *s, void *data);
     /* at the end of every step that wrote a PART file, after its ENERGY
      * and DETPART records (msph --checkpoint) */
-    int (*snapshot)(struct sph_state *s);
-    void *data; /* passed to progress */
+    int (*snapshot)(struct sph_state *s, void *data);
+    void *data; /* passed to each of them */
 };
 
 /* the same with the hooks (NULL: none) */
