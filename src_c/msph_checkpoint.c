@@ -356,14 +356,13 @@ static int resume_indat(struct ck *c)
     return st;
 }
 
-/* DT, ENERGY, MovingBodyHistory.out back to their lengths */
+/* DT, ENERGY, MovingBodyHistory.out back to their lengths: all checked
+ * before any is cut */
 static int resume_files(struct ck *c, const long long lengths[N_APPENDED])
 {
     for (int k = 0; k < N_APPENDED; k++) {
         struct stat sb;
         long long now = stat(appended[k], &sb) == 0 ? (long long)sb.st_size : -1;
-        if (lengths[k] < 0 && now < 0)
-            continue;
         if (now < lengths[k])
             return msph_error_set(&c->s->err, MSPH_EINPUT, appended[k], 0,
                                   NULL,
@@ -371,7 +370,9 @@ static int resume_files(struct ck *c, const long long lengths[N_APPENDED])
                                   "had at the checkpoint %s: not the run the "
                                   "checkpoint was written in",
                                   now < 0 ? 0 : now, lengths[k], CK_FILE);
-        if (lengths[k] < 0 ? remove(appended[k]) != 0
+    }
+    for (int k = 0; k < N_APPENDED; k++) {
+        if (lengths[k] < 0 ? remove(appended[k]) != 0 && errno != ENOENT
                            : truncate(appended[k], (off_t)lengths[k]) != 0)
             return msph_error_set(&c->s->err, MSPH_EIO, appended[k], 0, NULL,
                                   "cannot cut the file back to its length at "

@@ -58,11 +58,11 @@ fi
 # ---- s10 (Micro-SPH, single precision) against the stored legacy_f outputs ----
 s10=s10_microsph_disc_cubic_pc_laminar_periodic; r10=$REPO/compare/reference/$s10.h5
 d=$W/s10; mkdir -p "$d"; (cd "$d" && "$M" gen "$REPO/inputs/short/$s10.txt" > gen.log 2>&1)
-cp -r "$d" "$W/s10_full"; cp -r "$d" "$W/s10_restart"
-(cd "$W/s10_full" && "$M" solve --quiet --checkpoint > solve.log 2>&1)
-agrees "s10: solve --checkpoint writes the legacy files of a plain run" "$r10" "$W/s10_full"
-(cd "$W/s10_full" && "$M" solve --quiet --resume > resume.log 2>&1)
-agrees "s10: --resume from the last checkpoint of a finished run" "$r10" "$W/s10_full"
+cp -r "$d" "$W/s10_restart"
+"$M" run "$REPO/inputs/short/$s10.txt" -o "$W/s10_full" --quiet --checkpoint > "$W/s10_run.log" 2>&1
+agrees "s10: msph run --checkpoint writes the legacy files of a plain run" "$r10" "$W/s10_full"
+(cd "$W/s10_full" && "$M" solve --quiet --resume --threads 2 > resume.log 2>&1)
+agrees "s10: --resume --threads 2 from the last checkpoint of a finished run" "$r10" "$W/s10_full"
 (cd "$d" && kill_and_resume 0 && echo "$KILLED_AT" > killed)
 agrees "s10: kill -9 at $(cat "$d/killed"); --resume" "$r10" "$d"
 
