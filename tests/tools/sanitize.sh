@@ -11,7 +11,8 @@ cd "$REPO"
 A=$REPO/build/asan
 rm -rf "$A"; mkdir -p "$A/xz4" "$A/xz8"
 SAN="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
-CC="gcc -std=c11 -O1 -g -ffp-contract=off -Wall -Wextra $SAN -Icompat/io -Isrc_c/state -Isrc_c -Isrc_c/gen"
+# HDF5: the checkpoint of msph solve (src_c/msph_checkpoint.c)
+CC="gcc -std=c11 -O1 -g -ffp-contract=off -Wall -Wextra $SAN -Icompat/io -Isrc_c/state -Isrc_c -Isrc_c/gen $(pkg-config --cflags hdf5)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
 FAILED=0
 kind_files=$(ls src_c/*.c | grep -v -E '/msph\.c$')
@@ -23,7 +24,7 @@ done
 ld -r -o "$A/xz8.tmp" "$A"/xz8/*.o
 nm -g --defined-only "$A/xz8.tmp" | awk 'NF==3 {s=$3; if (s ~ /_$/) print s, substr(s,1,length(s)-1) "_xz8_"; else print s, s "_xz8"}' > "$A/xz8.syms"
 objcopy --redefine-syms="$A/xz8.syms" "$A/xz8.tmp" "$A/xz8.o"
-$CC -o "$A/msph" src_c/msph.c src_c/gen/*.c compat/io/*.c "$A"/xz4/*.o "$A/xz8.o" -lm ||
+$CC -o "$A/msph" src_c/msph.c src_c/gen/*.c compat/io/*.c "$A"/xz4/*.o "$A/xz8.o" $(pkg-config --libs hdf5) -lm ||
   { echo "FAIL asan link"; exit 1; }
 pass "sanitizer build of msph"
 ln -sf "$REPO/build/bin/SPHYSICSgen_2D" "$REPO/build/bin/SPHYSICS_2D" "$A/"

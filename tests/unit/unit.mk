@@ -71,13 +71,13 @@ $(UT)/xz$(1)/test_kernels_eos: $(UT)/xz$(1)/test_kernels_eos.o \
     $(addprefix $(BUILD)/src_c/xz$(1)/,kernel_gaussian_2d.o kernel_quadratic_2d.o kernel_cubic_2d.o kernel_wendland5_2d.o eos_tait_2d.o)
 	$(CC) $(UNIT_CFLAGS) $(OMPFLAGS) -fno-lto -o $$@ $$^ -lm
 $(UT)/xz$(1)/test_allpairs: $(UT)/xz$(1)/test_allpairs.o \
-    $(filter-out %/msph_solve.o %/celij_2d.o %/self_2d.o,$(call sc_obj,$(1))) $(IO_OBJ)
+    $(filter-out %/msph_solve.o %/msph_checkpoint.o %/celij_2d.o %/self_2d.o,$(call sc_obj,$(1))) $(IO_OBJ)
 	$(CC) $(UNIT_CFLAGS) $(OMPFLAGS) -fno-lto -o $$@ $$^ -lm
 $(UT)/xz$(1)/test_msph_allpairs: $(UT)/xz$(1)/test_msph_allpairs.o \
-    $(filter-out %/msph_solve.o,$(call sc_obj,$(1))) $(IO_OBJ)
+    $(filter-out %/msph_solve.o %/msph_checkpoint.o,$(call sc_obj,$(1))) $(IO_OBJ)
 	$(CC) $(UNIT_CFLAGS) $(OMPFLAGS) -fno-lto -o $$@ $$^ -lm
 $(UT)/xz$(1)/test_pair_symmetry: $(UT)/xz$(1)/test_pair_symmetry.o \
-    $(filter-out %/msph_solve.o,$(call sc_obj,$(1))) $(IO_OBJ)
+    $(filter-out %/msph_solve.o %/msph_checkpoint.o,$(call sc_obj,$(1))) $(IO_OBJ)
 	$(CC) $(UNIT_CFLAGS) $(OMPFLAGS) -fno-lto -o $$@ $$^ -lm
 $(UT)/xz$(1)/state_table: $(UT)/xz$(1)/state_table.o
 	$(CC) $(UNIT_CFLAGS) -o $$@ $$^
