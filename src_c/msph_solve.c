@@ -83,6 +83,12 @@ int msph_solve(const struct msph_solve_options *opt, msph_error *e)
     int st = sph_state_init(&s);
     s.threads = opt->threads;
     s.fast = opt->fast;
+    /* a new run makes the folder's checkpoint stale: it no longer
+     * describes the files (docs/checkpoint.md) */
+    if (st == MSPH_OK && !opt->resume) {
+        remove(MSPH_CHECKPOINT_FILE);
+        remove(MSPH_CHECKPOINT_FILE ".partial");
+    }
     if (st == MSPH_OK) {
         const char *kb = getenv("MSPH_TEST_KILL_BEFORE_CHECKPOINT");
         struct progress pg = {.last = -1,

@@ -125,4 +125,8 @@ cp "$W/ck.h5" "$d/CHECKPOINT.h5"; : > "$d/DT"
 OUT=$(cd "$d" && "$M" solve --quiet --resume 2>&1); rc=$?
 [ $rc != 0 ] && grep -q 'DT' <<< "$OUT" && pass "refusal: DT shorter than at the checkpoint (exit $rc: $OUT)" ||
   fail "refusal: DT cut: exit $rc: $OUT"
+# a new run (no --resume) removes the folder's stale checkpoint
+cp "$W/ck.h5" "$d/CHECKPOINT.h5"; (cd "$d" && "$M" solve --quiet > plain.log 2>&1)
+[ ! -e "$d/CHECKPOINT.h5" ] && pass "a plain solve removes the stale CHECKPOINT.h5" ||
+  fail "a plain solve left the old CHECKPOINT.h5"
 exit $FAILED
