@@ -2,15 +2,18 @@
  * optional progress line (simulated time of tmax, steps, particles, wall
  * time, ETA).  Compiled per XZ kind; the kind-8 build's symbols get the
  * suffix _xz8 (Makefile), which gives msph_solve_xz8. */
-#define _POSIX_C_SOURCE 200809L /* clock_gettime */
+#define _POSIX_C_SOURCE 200809L /* clock_gettime, kill */
 
 #include "msph_solve.h"
 
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
+#include "msph_checkpoint.h"
 #include "sph_state.h"
 #include "sphysics_2d.h"
 
@@ -25,7 +28,31 @@ enum { MSPH_LOOP_MIN_DEFAULT = 4096 };
 struct progress {
     struct timespec start;
     double last;
+    int show;             /* 1: the progress line */
+    int checkpoints;      /* checkpoints written by this process */
+    int kill_before;      /* MSPH_TEST_KILL_BEFORE_CHECKPOINT (0: none) */
 };
+
+/* the snapshot hook of --checkpoint.  For tests only, the environment
+ * variable MSPH_TEST_KILL_BEFORE_CHECKPOINT=k makes the process kill itself
+ * (SIGKILL, as kill -9 does) where it would write its k-th checkpoint:
+ * after that step's PART, DT, RESTART and ENERGY output, before the
+ * checkpoint, the place a resume must cut the appended files back from */
+static int snapshot(struct sph_state *s, void *data)
+{
+    struct progress *pg = data;
+    if (++pg->checkpoints == pg->kill_before) {
+        fflush(NULL);
+        kill(getpid(), SIGKILL);
+    }
+    return msph_checkpoint_write(s);
+}
+
+static int resume(struct sph_state *s, void *data)
+{
+    (void)data;
+    return msph_checkpoint_resume(s);
+}
 
 static double seconds_since(const struct timespec *t0)
 {
@@ -38,6 +65,8 @@ static double seconds_since(const struct timespec *t0)
 static void show_progress(const struct sph_state *s, void *data)
 {
     struct progress *pg = data;
+    if (!pg->show)
+        return;
     double wall = seconds_since(&pg->start);
     double t = s->sr->time, tmax = s->ir->tmax;
     int done = t >= tmax;
@@ -64,10 +93,24 @@ int msph_solve(const struct msph_solve_options *opt, msph_error *e)
     s.fast = opt->fast;
     const char *lm = getenv("MSPH_LOOP_MIN");
     s.loop_min = lm != NULL && atoi(lm) > 0 ? atoi(lm) : MSPH_LOOP_MIN_DEFAULT;
+    /* a new run makes the folder's checkpoint stale: it no longer
+     * describes the files (docs/checkpoint.md) */
+    if (st == MSPH_OK && !opt->resume) {
+        remove(MSPH_CHECKPOINT_FILE);
+        remove(MSPH_CHECKPOINT_FILE ".partial");
+    }
     if (st == MSPH_OK) {
-        struct progress pg = {.last = -1};
+        const char *kb = getenv("MSPH_TEST_KILL_BEFORE_CHECKPOINT");
+        struct progress pg = {.last = -1,
+                              .show = opt->progress,
+                              .kill_before = kb != NULL ? atoi(kb) : 0};
         clock_gettime(CLOCK_MONOTONIC, &pg.start);
-        st = sphysics_2d_run(&s, opt->progress ? show_progress : NULL, &pg);
+        struct sph_run_hooks hooks = {
+            .progress = opt->progress ? show_progress : NULL,
+            .resume = opt->resume ? resume : NULL,
+            .snapshot = opt->checkpoint || opt->resume ? snapshot : NULL,
+            .data = &pg};
+        st = sphysics_2d_run(&s, &hooks);
         if (st == MSPH_OK && opt->summary) {
             printf("msph: %d steps to t = %.9g s, %d particles (%d boundary), "
                    "%d PART files, %.1f s, %s mode, %d thread%s\n",
