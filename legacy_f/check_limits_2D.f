@@ -5,8 +5,9 @@ c     cell rows to cover the highest fluid particle.
 c     Spec algorithm.md 11, 12, 17.15.
       subroutine check_limits_2D
       include 'common.2D'
-      integer i, ilost, kk
-      real zmax_fluid, dz_top
+      integer i, ilost, kk, ihigh
+      integer*8 ncells
+      real zmax_fluid, dz_top, rows, spanz, zmax_new
 
       zmax_fluid = 0.
       ilost = 0
@@ -58,14 +59,33 @@ c     Spec algorithm.md 11, 12, 17.15.
 c     ---- grid rows ----
       dz_top = zmax_fluid - zcontrol
       if (dz_top .gt. 0.) then
-         kk = int(dz_top*one_over_2h) + 1
-         zmax = zcontrol + two_h*real(kk)
-         ncz = int((zmax - zmin)*one_over_2h) + 1
-         nct = ncx*ncz
-         if (nct .gt. nct_max) then
+c        the rows are counted in single precision first: a count that is
+c        not finite or reaches 2**24 is refused before it becomes an
+c        integer (src_c/cell_grid.h), the cell count formed in 64 bits
+         rows = dz_top*one_over_2h
+         spanz = 16777216.
+         if (rows .ge. 0. .and. rows .lt. 16777216.) then
+            kk = int(rows) + 1
+            zmax_new = zcontrol + two_h*real(kk)
+            spanz = (zmax_new - zmin)*one_over_2h
+         endif
+         if (.not. (spanz .ge. 0. .and. spanz .lt. 16777216.)) then
+            ihigh = nb + 1
+            do i = nb + 2, np
+               if (.not. (zp(i) .le. zp(ihigh))) ihigh = i
+            enddo
+            write(0, 103) itime, time, ihigh, zp(ihigh), xp(ihigh), ncx
+            call exit(1)
+         endif
+         zmax = zmax_new
+         ncz = int(spanz) + 1
+         ncells = int(ncx, 8)*int(ncz, 8)
+         if (ncells .gt. int(nct_max, 8)) then
+            nct = int(min(ncells, int(huge(nct), 8)))
             write(0, 102) nct, nct_max
             call exit(1)
          endif
+         nct = int(ncells)
          do i = nct_ini + 1, nct
             nc(i, 1) = 0
          enddo
@@ -77,6 +97,10 @@ c     ---- grid rows ----
   102 format(' SPHYSICS_2D: the cell grid grew to ', i8,
      &     ' cells, over the limit of ', i6,
      &     ' (fluid far above the container)')
+  103 format(' SPHYSICS_2D: step ', i8, ', time ', es14.6,
+     &     ' s: fluid particle ', i8, ' rose to z = ', es14.6,
+     &     ' m (at x = ', es14.6, '): the cell grid would need more',
+     &     ' than 16777216 rows of ', i8, ' cells: the run stops')
 
       if (ilost .ge. 100) then
          write(0, *) 'SPHYSICS_2D: ', ilost,

@@ -6,8 +6,11 @@ c     constants, the cell grid and the phases.
 c     Spec algorithm.md 2, 17.1; file-formats.md 2, 4.6.
       subroutine getdata_2D
       include 'common.2D'
-      integer nl, i, iu
-      real xmin_b, xmax_b, zmin_b
+      integer nl, i, iu, iaxis, ifar
+      integer*8 ncells
+      real xmin_b, xmax_b, zmin_b, spanx, spanz, spanc
+      double precision dmean, dfar, dd
+      character*20 src
 
       iu = 11
       open(iu, file = 'INDAT', status = 'old', iostat = i)
@@ -233,21 +236,62 @@ c     ---- domain and cell grid ----
       ztrash = 0.
       one_over_h = 1./h
       one_over_2h = 1./(2.*h)
-      ncx = int((xmax - xmin)*one_over_2h) + 1
-      ncz = int((zmax - zmin)*one_over_2h) + 1
+c     the spans in cells of side 2h in single precision first: a span
+c     that is not finite or reaches 2**24 is refused before it becomes an
+c     integer (src_c/cell_grid.h), naming the particle farthest from the
+c     others; the cell count is formed in 64 bits
+      spanx = (xmax - xmin)*one_over_2h
+      spanz = (zmax - zmin)*one_over_2h
+      spanc = (xmax_container - xmin)*one_over_2h
+      if (i_periodicOBs(1) .ne. 1) spanc = 0.
+      if (.not. (spanx .ge. 0. .and. spanx .lt. 16777216.) .or.
+     &    .not. (spanz .ge. 0. .and. spanz .lt. 16777216.) .or.
+     &    .not. (spanc .ge. 0. .and. spanc .lt. 16777216.)) then
+         iaxis = 0
+         if (spanz .gt. spanx .or. spanz .ne. spanz) iaxis = 1
+         dmean = 0.d0
+         do i = 1, np
+            if (iaxis .eq. 0) dmean = dmean + dble(xp(i))/dble(np)
+            if (iaxis .eq. 1) dmean = dmean + dble(zp(i))/dble(np)
+         enddo
+         dfar = -1.d0
+         ifar = 1
+         do i = 1, np
+            if (iaxis .eq. 0) dd = abs(dble(xp(i)) - dmean)
+            if (iaxis .eq. 1) dd = abs(dble(zp(i)) - dmean)
+            if (.not. (dd .le. dfar)) then
+               dfar = dd
+               ifar = i
+            endif
+         enddo
+         src = 'IPART'
+         if (mod(i_restartRun, 2) .eq. 1) src = 'the restart snapshot'
+         write(0, 101) spanx, spanz, 2.*h, ifar, trim(src), ifar,
+     &        xp(ifar), zp(ifar)
+         call exit(1)
+      endif
+      ncx = int(spanx) + 1
+      ncz = int(spanz) + 1
       zcontrol = zmin + real(2*ncz)*h
       if (i_periodicOBs(1) .eq. 1)
-     &     ncx = min(ncx, int((xmax_container - xmin)*one_over_2h))
-      nct = ncx*ncz
-      ncz_ini = ncz
-      nct_ini = nct
-      if (nct .gt. nct_max .or. ncx .lt. 1) then
+     &     ncx = min(ncx, int(spanc))
+      ncells = int(ncx, 8)*int(ncz, 8)
+      if (ncells .gt. int(nct_max, 8) .or. ncx .lt. 1) then
+         nct = int(min(ncells, int(huge(nct), 8)))
          write(0, 100) ncx, ncz, nct, nct_max
          call exit(1)
       endif
+      nct = int(ncells)
+      ncz_ini = ncz
+      nct_ini = nct
   100 format(' SPHYSICS_2D: the cell grid of ', i8, ' x ', i8, ' = ',
      &     i10, ' cells of side 2h exceeds the legacy limit of ', i6,
      &     ' cells (or is empty)')
+  101 format(' SPHYSICS_2D: the particles span ', es12.4, ' x ',
+     &     es12.4, ' cells of side 2h = ', es12.4, ' m, beyond',
+     &     ' 16777216 per direction: particle ', i8, ' (', a,
+     &     ' line ', i8, ') at (', es12.4, ', ', es12.4,
+     &     ') lies far from the others')
 
       if (i_microsph .eq. 1) call color_index
       if (i_microsph .eq. 1) call check_dt_microsph_2D

@@ -7,7 +7,30 @@
 
 #include <stdio.h>
 
+#include "cell_grid.h"
 #include "check_limits_wrap_2d.h"
+
+/* the rows the highest fluid particle asks for refused (cell_grid.h) */
+static int grid_runaway(struct sph_state *s, float spanz)
+{
+    int i = s->ii->nb + 1;
+    for (int k = s->ii->nb + 2; k <= s->ii->np; k++)
+        if (!(s->zp[k] <= s->zp[i]))
+            i = k;
+    char rows[32];
+    if (sph_grid_span_ok(spanz))
+        snprintf(rows, sizeof rows, "%d", (int)spanz + 1);
+    else
+        snprintf(rows, sizeof rows, "more than %.0f", (double)SPH_GRID_SPAN_MAX);
+    return msph_error_set(&s->err, MSPH_ERUN, NULL, 0, "cells",
+                          "step %d, time %g s: fluid particle %d rose to z = "
+                          "%g m (at x = %g): the cell grid would need %s rows "
+                          "of %d cells, out of proportion to the %d particles "
+                          "(at most %lld cells): the run stops",
+                          s->si->itime, (double)s->sr->time, i,
+                          (double)s->zp[i], (double)s->xp[i], rows,
+                          s->gi->ncx, s->ii->np, sph_grid_cells_max(s));
+}
 
 int check_limits_2d(struct sph_state *s)
 {
@@ -64,9 +87,18 @@ int check_limits_2d(struct sph_state *s)
     struct sph_grid_r *gr = s->gr;
     float dz_top = zmax_fluid - gr->zcontrol;
     if (dz_top > 0.0f) {
-        int kk = (int)(dz_top * s->cr->one_over_2h) + 1;
-        gr->zmax = gr->zcontrol + s->cr->two_h * (float)kk;
-        gi->ncz = (int)((gr->zmax - gr->zmin) * s->cr->one_over_2h) + 1;
+        float rows = dz_top * s->cr->one_over_2h;
+        float zmax = 0.0f, spanz = SPH_GRID_SPAN_MAX;
+        if (sph_grid_span_ok(rows)) {
+            zmax = gr->zcontrol + s->cr->two_h * (float)((int)rows + 1);
+            spanz = (zmax - gr->zmin) * s->cr->one_over_2h;
+        }
+        if (!sph_grid_span_ok(spanz) ||
+            (s->dynamic &&
+             (long long)gi->ncx * ((int)spanz + 1) > sph_grid_cells_max(s)))
+            return grid_runaway(s, spanz);
+        gr->zmax = zmax;
+        gi->ncz = (int)spanz + 1;
         gi->nct = gi->ncx * gi->ncz;
         int st = sph_cells_reserve(s, gi->nct, s->nplink);
         if (st != MSPH_OK)

@@ -8,6 +8,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "cell_grid.h"
 #include "check_dt_microsph_2d.h"
 #include "check_indat_2d.h"
 #include "color_index.h"
@@ -167,6 +168,34 @@ static void constants(struct sph_state *s)
     }
 }
 
+/* the initial grid refused (cell_grid.h): the spans in cells of side 2h,
+ * the particle farthest from the others along the longer span */
+static int grid_refused(struct sph_state *s, float spanx, float spanz,
+                        int too_wide)
+{
+    int axis = spanz > spanx || spanz != spanz;
+    int i = sph_grid_outlier(s, 1, s->ii->np, axis);
+    const char *f = (s->ii->i_restartRun & 1) ? "the restart snapshot" : "IPART";
+    if (too_wide)
+        return msph_error_set(&s->err, MSPH_EINPUT, NULL, 0, "cells",
+                              "the particles span %g x %g cells of side 2h = "
+                              "%g m, beyond %.0f per direction: particle %d "
+                              "(%s line %d) at (%g, %g) lies far from the "
+                              "others",
+                              (double)spanx, (double)spanz,
+                              (double)s->cr->two_h, (double)SPH_GRID_SPAN_MAX,
+                              i, f, i, (double)s->xp[i], (double)s->zp[i]);
+    return msph_error_set(&s->err, MSPH_EINPUT, NULL, 0, "cells",
+                          "the cell grid of %d x %d cells of side 2h = %g m "
+                          "is out of proportion to the %d particles (at most "
+                          "%lld cells, %d per particle): particle %d (%s line "
+                          "%d) at (%g, %g) lies far from the others",
+                          (int)spanx + 1, (int)spanz + 1, (double)s->cr->two_h,
+                          s->ii->np, sph_grid_cells_max(s),
+                          SPH_GRID_CELLS_PER_PARTICLE, i, f, i,
+                          (double)s->xp[i], (double)s->zp[i]);
+}
+
 /* domain, container limits and cell grid (2 item 11, 17.1) */
 static int grid(struct sph_state *s)
 {
@@ -216,14 +245,22 @@ static int grid(struct sph_state *s)
     s->cr->one_over_h = 1.0f / h;
     s->cr->one_over_2h = 1.0f / (2.0f * h);
     float o2h = s->cr->one_over_2h;
-    gi->ncx = (int)((gr->xmax - gr->xmin) * o2h) + 1;
-    gi->ncz = (int)((gr->zmax - gr->zmin) * o2h) + 1;
+    float spanx = (gr->xmax - gr->xmin) * o2h;
+    float spanz = (gr->zmax - gr->zmin) * o2h;
+    float spanc = (gr->xmax_container - gr->xmin) * o2h;
+    if (!sph_grid_span_ok(spanx) || !sph_grid_span_ok(spanz) ||
+        (ii->i_periodicOBs[0] == 1 && !sph_grid_span_ok(spanc)))
+        return grid_refused(s, spanx, spanz, 1);
+    gi->ncx = (int)spanx + 1;
+    gi->ncz = (int)spanz + 1;
     gr->zcontrol = gr->zmin + (float)(2 * gi->ncz) * h;
     if (ii->i_periodicOBs[0] == 1) {
-        int n = (int)((gr->xmax_container - gr->xmin) * o2h);
+        int n = (int)spanc;
         if (n < gi->ncx)
             gi->ncx = n;
     }
+    if ((long long)gi->ncx * gi->ncz > sph_grid_cells_max(s) && s->dynamic)
+        return grid_refused(s, spanx, spanz, 0);
     gi->nct = gi->ncx * gi->ncz;
     gi->ncz_ini = gi->ncz;
     gi->nct_ini = gi->nct;

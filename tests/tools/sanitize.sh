@@ -17,13 +17,20 @@ FAILED=0
 kind_files=$(ls src_c/*.c | grep -v -E '/msph\.c$')
 for k in 4 8; do
   for f in $kind_files src_c/state/sph_state.c; do
-    $CC -DMSPH_XZ_KIND=$k -c "$f" -o "$A/xz$k/$(basename "$f" .c).o" || { echo "FAIL asan build $f"; exit 1; }
+    $CC -fopenmp -DMSPH_XZ_KIND=$k -c "$f" -o "$A/xz$k/$(basename "$f" .c).o" || { echo "FAIL asan build $f"; exit 1; }
   done
 done
-ld -r -o "$A/xz8.tmp" "$A"/xz8/*.o
-nm -g --defined-only "$A/xz8.tmp" | awk 'NF==3 {s=$3; if (s ~ /_$/) print s, substr(s,1,length(s)-1) "_xz8_"; else print s, s "_xz8"}' > "$A/xz8.syms"
-objcopy --redefine-syms="$A/xz8.syms" "$A/xz8.tmp" "$A/xz8.o"
-$CC -o "$A/msph" src_c/msph.c src_c/gen/*.c compat/io/*.c "$A"/xz4/*.o "$A/xz8.o" -lm ||
+# merged and renamed as the Makefile does (xz_merge): the kind-8 objects
+# with the suffix _xz8, and, for msph --fast, the same instrumented objects
+# of each kind once more with _fast4 and _fast8 (the fast mode's code paths
+# under the sanitizers, in the exact build's arithmetic)
+merge() {
+  ld -r -o "$A/$2.tmp" "$A/$1"/*.o
+  nm -g --defined-only "$A/$2.tmp" | awk -v x=$2 'NF==3 {s=$3; if (s ~ /_$/) print s, substr(s,1,length(s)-1) "_" x "_"; else print s, s "_" x}' > "$A/$2.syms"
+  objcopy --redefine-syms="$A/$2.syms" "$A/$2.tmp" "$A/$2.o"
+}
+merge xz8 xz8; merge xz4 fast4; merge xz8 fast8
+$CC -fopenmp -o "$A/msph" src_c/msph.c src_c/gen/*.c compat/io/*.c "$A"/xz4/*.o "$A/xz8.o" "$A/fast4.o" "$A/fast8.o" -lm ||
   { echo "FAIL asan link"; exit 1; }
 pass "sanitizer build of msph"
 ln -sf "$REPO/build/bin/SPHYSICSgen_2D" "$REPO/build/bin/SPHYSICS_2D" "$A/"
@@ -46,6 +53,8 @@ if [ -d "$REF" ]; then
   done
 fi
 MSPH_BIN=$A "$REPO/tests/test_msph_badinput.sh" 2>&1 | grep -E '^(PASS|FAIL)' | sed 's/^\(PASS\|FAIL\) /\1 asan /'
+# the runaway grids (issue 17): refused without an overflow
+MSPH_BIN=$A "$REPO/tests/test_grid_limits.sh" 2>&1 | grep -E '^(PASS|FAIL)' | sed 's/^\(PASS\|FAIL\) /\1 asan /'
 # the C unit tests, instrumented
 for k in 4 8; do
   $CC -DMSPH_XZ_KIND=$k tests/unit/test_kernels_eos.c src_c/kernel_{gaussian,quadratic,cubic,wendland5}_2d.c \
