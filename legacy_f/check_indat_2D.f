@@ -4,6 +4,10 @@ c     use, and options outside legacy_f's scope (see docs/decks.md).
 c     Each failure names the INDAT line and item (error_2D).
       subroutine check_indat_2D
       include 'common.2D'
+      double precision dnsnap, dnstep
+      character*20 cval
+      character*200 cmsg
+      character*24 ccount
 
       if (i_kernel .ne. 1 .and. i_kernel .ne. 2 .and.
      &    i_kernel .ne. 3 .and. i_kernel .ne. 5)
@@ -62,6 +66,32 @@ c     Each failure names the INDAT line and item (error_2D).
      &     'must be positive')
       if (.not. (out .gt. 0.)) call indat_bad_real_2D(32, 'out', out,
      &     'must be positive')
+c     the PART snapshots the run asks for, against the 4-digit names:
+c     at most one per step, so with a fixed time step the smaller of the
+c     output times and the steps; with a variable one a warning, and
+c     poute_2D stops at snapshot 10000
+      dnsnap = (dble(tmax) - dble(trec_ini))/dble(out)
+      dnstep = dble(tmax)/dble(dt)
+      if (ivar_dt .ne. 1 .and. dnstep .lt. dnsnap) dnsnap = dnstep
+      if (dnsnap .ge. 10000.d0) then
+         ccount = 'over 1000000000'
+         if (dnsnap .lt. 1.d9) write(ccount, '(i0)') int(dnsnap)
+         if (ivar_dt .eq. 1) then
+            write(cval, '(g14.7)') out
+            write(6, 101) trim(adjustl(cval)), tmax, trim(ccount)
+         else
+            write(cmsg, 100) tmax, trim(ccount)
+            call indat_bad_real_2D(32, 'out', out, trim(cmsg))
+         endif
+      endif
+  100 format('tmax = ', g14.7, ' s (line 31) and the fixed time step',
+     &     ' ask for ', a, ' snapshots, more than the 9999 that the',
+     &     ' 4-digit names PART_nnnn hold: raise the output interval',
+     &     ' or lower tmax')
+  101 format('warning: INDAT line 32: out = ', a, ' s: tmax = ', g14.7,
+     &     ' s (line 31) asks for up to ', a, ' snapshots; the 4-digit',
+     &     ' names PART_nnnn stop at 9999, and the run stops there if',
+     &     ' the time step lets it get so far')
       if (i_restartRun .lt. 0 .or. i_restartRun .gt. 3)
      &     call indat_bad_2D(37, 'i_restartRun', i_restartRun,
      &     'start option must be 0, 1, 2 or 3')

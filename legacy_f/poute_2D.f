@@ -13,6 +13,21 @@ c     Spec file-formats.md 3.1-3.3, 3.6; floating-bodies.md 7.
       integer ikind
       integer i, iu, k
       character*40 fname
+      integer n
+
+c     the 4-digit names are used up: stop before a PART_**** (issue 17)
+      n = 0
+      if (ikind .eq. 1) n = ngrab
+      if (ikind .eq. 2) n = ngrabdet
+      if (n .gt. 9999) then
+         if (ikind .eq. 1) write(0, 100) 'PART', n, itime, time, 32
+         if (ikind .eq. 2) write(0, 100) 'DETPART', n, itime, time, 34
+         call exit(1)
+      endif
+  100 format(' SPHYSICS_2D: ', a, ': snapshot ', i0, ' at step ', i0,
+     &     ', time ', g14.7, ' s: the 4-digit names stop at 9999; the',
+     &     ' run stops (the earlier snapshots are kept; raise the',
+     &     ' output interval, INDAT line ', i0, ')')
 
       if (ikind .eq. 1) then
          write(fname, '(a,i4.4)') 'PART_', ngrab

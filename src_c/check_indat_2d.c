@@ -89,6 +89,36 @@ int check_indat_2d(struct sph_state *s)
         return bad_real(s, 30, "dt", ir->dt, "must be positive");
     if (!(ir->out > 0.0f))
         return bad_real(s, 32, "out", ir->out, "must be positive");
+    /* the PART snapshots the run asks for, against the 4-digit names: at
+     * most one per step, so with a fixed time step the smaller of the
+     * output times and the steps; with a variable one the steps are not
+     * known: a warning, and poute_2d stops at snapshot 10000 */
+    double nsnap = ((double)ir->tmax - (double)ir->trec_ini) / (double)ir->out;
+    double nstep = (double)ir->tmax / (double)ir->dt;
+    if (ii->ivar_dt != 1 && nstep < nsnap)
+        nsnap = nstep;
+    if (nsnap >= SPH_SNAPSHOTS_MAX + 1.0) {
+        char count[24] = "over 1000000000";
+        if (nsnap < 1e9)
+            snprintf(count, sizeof count, "%d", (int)nsnap);
+        if (ii->ivar_dt == 1) {
+            printf("warning: INDAT line 32: out = %.7g s: tmax = %.7g s "
+                   "(line 31) asks for up to %s snapshots; the 4-digit "
+                   "names PART_nnnn stop at %d, and the run stops there if "
+                   "the time step lets it get so far\n",
+                   (double)ir->out, (double)ir->tmax, count,
+                   SPH_SNAPSHOTS_MAX);
+        } else {
+            return msph_error_set(&s->err, MSPH_EINPUT, "INDAT", 32, "out",
+                                  "%.7g: tmax = %.7g s (line 31) and the "
+                                  "fixed time step ask for %s snapshots, "
+                                  "more than the %d that the 4-digit names "
+                                  "PART_nnnn hold: raise the output interval "
+                                  "or lower tmax",
+                                  (double)ir->out, (double)ir->tmax, count,
+                                  SPH_SNAPSHOTS_MAX);
+        }
+    }
     if (ii->i_restartRun < 0 || ii->i_restartRun > 3)
         return bad_int(s, E, 37, "i_restartRun", ii->i_restartRun,
                        "start option must be 0, 1, 2 or 3");

@@ -5,7 +5,8 @@
  * particle, 0 for boundary particles, with DETPART and EPART the legacy's
  * stray copies (riemann-and-corrections.md 10) (spec
  * file-formats.md 3.1-3.3, 3.6; twin of legacy_f/poute_2D.f).  File names are
- * I4.4-numbered like the legacy's ("****" above 9999).  Whole files appear at
+ * I4.4-numbered like the legacy's; snapshot 10000 stops the run (the legacy
+ * wrote PART_**** over and over).  Whole files appear at
  * once (atomic_file); the DT line is appended in one write. */
 #include "poute_2d.h"
 
@@ -155,6 +156,17 @@ static int write_bodies(struct sph_state *s)
 int poute_2d(struct sph_state *s, int ikind)
 {
     char name[40];
+    /* the 4-digit names are used up: stop before a PART_**** (issue 17) */
+    int n = ikind == 1 ? s->si->ngrab : ikind == 2 ? s->si->ngrabdet : 0;
+    if (n > SPH_SNAPSHOTS_MAX)
+        return msph_error_set(&s->err, MSPH_ELIMIT, NULL, 0,
+                              ikind == 1 ? "PART" : "DETPART",
+                              "snapshot %d at step %d, time %g s: the "
+                              "4-digit names stop at %d; the run stops "
+                              "(the earlier snapshots are kept; raise the "
+                              "output interval, INDAT line %d)",
+                              n, s->si->itime, (double)s->sr->time,
+                              SPH_SNAPSHOTS_MAX, ikind == 1 ? 32 : 34);
     if (ikind == 1)
         numbered(name, sizeof name, "PART_", s->si->ngrab);
     else if (ikind == 2)

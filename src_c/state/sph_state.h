@@ -25,6 +25,10 @@
 #define SPH_SCALAR_POINTER(block, member, LIST) struct sph_##block *member;
 #define SPH_ARRAY_POINTERS(block, LIST) LIST(SPH_POINTER)
 
+/* the last snapshot number of the 4-digit names PART_nnnn, DETPART_nnnn
+ * (the legacy's I4.4 prints **** beyond it) */
+#define SPH_SNAPSHOTS_MAX 9999
+
 struct sph_scalars { /* storage of the scalar blocks in msph */
     SPH_BLOCKS(SPH_SCALAR_STORAGE, SPH_SKIP)
 };
