@@ -5,7 +5,7 @@ c     Spec algorithm.md 14, file-formats.md 3 and 4.
       subroutine SPHYSICS_2D
       include 'common.2D'
       integer iu
-      real dt_used
+      real dt_used, time_before
 
       iu = 21
       call getdata_2D
@@ -35,6 +35,7 @@ c     (energy_2D and poute_2D append their records themselves.)
       close(iu)
 
       write(6, *) 'In step:   time = ', time, ' itime = ', itime
+      dt_floor = 1.e-6*dt
       do while (time .lt. tmax)
          visc_dt = 0.
          if ((time - trec_ini) - out*ngrab .ge. out) then
@@ -55,8 +56,10 @@ c     (energy_2D and poute_2D append their records themselves.)
             call step_symplectic_2D
          endif
          dt_used = dt
+         time_before = time
          itime = itime + 1
          time = time + dt_used
+         call check_state_2D(time_before)
 
          if (iSnapshot .eq. 1) then
             ngrab = ngrab + 1

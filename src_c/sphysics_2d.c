@@ -1,13 +1,15 @@
 /* sphysics_2d.c -- the main loop: snapshot decision on the old time, one
  * step, n := n + 1, t := t + dt (the next step's dt), PART and RESTART
  * output, density filter, ENERGY and DETPART records, EPART at the end
- * (spec algorithm.md 14, file-formats.md 4; twin of
+ * (spec algorithm.md 14, file-formats.md 4), with the watchdog
+ * check_state_2d after each step (issue 17) (twin of
  * legacy_f/SPHYSICS_2D.f). */
 #include "sphysics_2d.h"
 
 #include <stdio.h>
 
 #include "atomic_file.h"
+#include "check_state_2d.h"
 #include "densityfilter_mls_2d.h"
 #include "densityfilter_shepard_2d.h"
 #include "divide_2d.h"
@@ -111,6 +113,7 @@ int sphysics_2d_run(struct sph_state *s, sph_progress_fn progress, void *data)
         (st = create_file(s, "MovingBodyHistory.out", "w", NULL)) != MSPH_OK)
         return st;
 
+    sr->dt_floor = SPH_DT_FLOOR_FRACTION * ir->dt;
     while (sr->time < ir->tmax) {
         sr->visc_dt = 0.0f;
         si->iSnapshot =
@@ -120,8 +123,11 @@ int sphysics_2d_run(struct sph_state *s, sph_progress_fn progress, void *data)
         if ((st = step(s)) != MSPH_OK)
             return st;
         float dt_used = ir->dt;
+        float time_before = sr->time;
         si->itime = si->itime + 1;
         sr->time = sr->time + dt_used;
+        if ((st = check_state_2d(s, time_before)) != MSPH_OK)
+            return st;
 
         if (si->iSnapshot == 1) {
             si->ngrab = si->ngrab + 1;

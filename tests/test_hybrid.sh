@@ -64,7 +64,7 @@ declare -A MAP=(
   [read_normals_2d]="s04" [updatenormals_2d]="s04 s08"
   [celij_bc_dalrymple_2d]="s01 s05" [self_bc_dalrymple_2d]="s01 s05"
   [periodicitycorrection_2d]="s05" [ac_periodic_2d]="s05" [check_limits_wrap_2d]="s05"
-  [read_restart_2d]="s07 s11" [poute_2d]="s06 s07 s10 s13" [sphysics_2d]="s06 s07" [getdata_2d]="s04 s07 s11 W3"
+  [read_restart_2d]="s07 s11" [check_state_2d]="s04 s05 s07" [poute_2d]="s06 s07 s10 s13" [sphysics_2d]="s06 s07" [getdata_2d]="s04 s07 s11 W3"
   [correct_2d]="s03 s04 s10"
   [color_index]="s10 s11" [read_microsph_2d]="s10 s11" [check_dt_microsph_2d]="s10 s11"
   [color_function]="s10 s11" [color_cal_celij]="s10 s11" [color_cal_selfij]="s10 s11"

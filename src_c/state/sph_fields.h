@@ -289,7 +289,8 @@ enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
     X(float, dt2,     SCALAR, "last time-step limit from the sound speed and visc_dt", "s") \
     X(float, dtnew,   SCALAR, "last time-step evaluation, CFL min(dt1, dt2)", "s") \
     X(float, E_acc,   SCALAR, "time since the last ENERGY record", "s") \
-    X(float, D_acc,   SCALAR, "time since the last DETPART file", "s")
+    X(float, D_acc,   SCALAR, "time since the last DETPART file", "s") \
+    X(float, dt_floor, SCALAR, "the smallest time step the watchdog allows (check_state_2d)", "s")
 
 /* ---- particle arrays, XZ kind ---- */
 #define SPH_PART_XZ(X) \
