@@ -1,7 +1,8 @@
 /* sphysics_2d.c -- the main loop: snapshot decision on the old time, one
  * step, n := n + 1, t := t + dt (the next step's dt), PART and RESTART
  * output, density filter, ENERGY and DETPART records, EPART at the end
- * (spec algorithm.md 14, file-formats.md 4; twin of
+ * (spec algorithm.md 14, file-formats.md 4), with the watchdog
+ * check_state_2d after each step (issue 17) (twin of
  * legacy_f/SPHYSICS_2D.f).  The steps and filters are timed
  * (s->compute_s: msph's summary, make bench). */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
@@ -12,6 +13,7 @@
 #include <time.h>
 
 #include "atomic_file.h"
+#include "check_state_2d.h"
 #include "densityfilter_mls_2d.h"
 #include "densityfilter_shepard_2d.h"
 #include "divide_2d.h"
@@ -120,6 +122,8 @@ static int start_up(struct sph_state *s)
         st = create_file(s, "DT", "w", "time dt1 dt2 dt_new");
     if (st != MSPH_OK)
         return st;
+    /* the watchdog's floor (check_state_2d; a resume restores it) */
+    s->sr->dt_floor = SPH_DT_FLOOR_FRACTION * s->ir->dt;
     return create_file(s, "MovingBodyHistory.out", "w", NULL);
 }
 
@@ -149,8 +153,11 @@ int sphysics_2d_run(struct sph_state *s, const struct sph_run_hooks *hooks)
             return st;
         s->compute_s += clock_s() - t0;
         float dt_used = ir->dt;
+        float time_before = sr->time;
         si->itime = si->itime + 1;
         sr->time = sr->time + dt_used;
+        if ((st = check_state_2d(s, time_before)) != MSPH_OK)
+            return st;
 
         if (si->iSnapshot == 1) {
             si->ngrab = si->ngrab + 1;
