@@ -22,7 +22,9 @@ static int normalise(const char *field, int w, int d, char *out, int outsz)
     char t[128];
     int n = 0;
     for (int k = 0; k < w && field[k] != '\0' && field[k] != '\n'; k++)
-        if (field[k] != ' ' && field[k] != '\t' && field[k] != '\r') {
+        if (field[k] == '\t' || field[k] == '\r') {
+            return 1; /* gfortran refuses them inside a field (issue 17) */
+        } else if (field[k] != ' ') {
             if (n >= (int)sizeof t - 1)
                 return 1;
             t[n++] = field[k];
@@ -278,7 +280,9 @@ int fort_read_int(const char *field, int w, long *v)
     char t[64];
     int n = 0;
     for (int k = 0; k < w && field[k] != '\0' && field[k] != '\n'; k++)
-        if (field[k] != ' ' && field[k] != '\t' && field[k] != '\r') {
+        if (field[k] == '\t' || field[k] == '\r') {
+            return 1; /* gfortran refuses them inside a field (issue 17) */
+        } else if (field[k] != ' ') {
             if (n >= (int)sizeof t - 1)
                 return 1;
             t[n++] = field[k];
