@@ -45,6 +45,8 @@ c     floating-bodies.md 3).
          call div_cal_celij(j1, j2, lx2)
       else if (iwhat .eq. 9) then
          call pre_celij_KGC_2D(j1, j2, kind_p1, ini_kind_p2, lx2)
+      else if (iwhat .eq. 10) then
+         call wall_cal_celij(j1, j2, kind_p1, ini_kind_p2, lx2)
       else
          call coh_cal_celij(j1, j2, kind_p1, ini_kind_p2, lx2)
       endif

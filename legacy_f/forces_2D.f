@@ -10,6 +10,7 @@ c     notation), 17.12 step 1.
       call check_limits_2D
       call rebuild_cells_2D
       if (i_microsph .eq. 1) then
+         call wall_function
          call color_function
          call norm_function
          call div_function
@@ -20,6 +21,7 @@ c     notation), 17.12 step 1.
          call ac_2D
       endif
       if (i_microsph .eq. 1) then
+         call wall_restore
          call fcurv_function
          call cohesion_function
       endif

@@ -95,8 +95,40 @@ c     time-step constants (spec microsph.md 3, 4).
          iregion_line(k) = nl
       enddo
 c     the geometry lines that may follow (ceiling, ncylinder, cylinder,
-c     fluid_offset) describe what the generator put into IPART; they
-c     are not needed here and are not read
+c     fluid_offset) describe what the generator put into IPART; the
+c     wall treatment reads the ceiling flag, the cylinders and its own
+c     last line (docs/microsph.md "Wall treatment")
+      i_wall = 0
+      i_wall_top = 0
+      n_wall_cyl = 0
+ 40   read(17, '(a)', iostat = ios) line
+      if (ios .ne. 0) goto 50
+      nl = nl + 1
+      read(line, *, iostat = ios) key
+      if (ios .ne. 0) goto 40
+      if (key .eq. 'ceiling') then
+         read(line, *, iostat = ios) key, k, v(1)
+         call msph_check_2D(ios, key, 'ceiling', nl, line)
+         if (k .eq. 1) i_wall_top = 1
+      else if (key .eq. 'cylinder') then
+         read(line, *, iostat = ios) key, (v(j), j = 1, 3)
+         call msph_check_2D(ios, key, 'cylinder', nl, line)
+         if (n_wall_cyl .ge. nphase_max) call error_2D('MICROSPH',
+     &        nl, 'cylinder', 'more than 8 cylinders')
+         n_wall_cyl = n_wall_cyl + 1
+         wall_cx(n_wall_cyl) = v(1)
+         wall_cz(n_wall_cyl) = v(2)
+         wall_cr(n_wall_cyl) = v(3)
+      else if (key .eq. 'wall_treatment') then
+         read(line, *, iostat = ios) key, i_wall, v(1), v(2)
+         call msph_check_2D(ios, key, 'wall_treatment', nl, line)
+         if (i_wall .lt. 0 .or. i_wall .gt. 2) call error_2D(
+     &        'MICROSPH', nl, 'wall_treatment', 'must lie in 0..2')
+         wall_xw = v(1)
+         wall_zw = v(2)
+      endif
+      goto 40
+ 50   continue
       close(17)
       if (IBC .eq. 1 .and. grz .eq. 0.) call error_2D('MICROSPH', 7,
      &     'gravity', 'repulsive (Monaghan) boundaries need g_z /= 0')

@@ -39,6 +39,8 @@ c     celij_2D (floating bodies: the FloatingBodies variants).
          call div_cal_selfij(j1)
       else if (iwhat .eq. 9) then
          call pre_self_KGC_2D(j1, kind_p1, ini_kind_p2)
+      else if (iwhat .eq. 10) then
+         call wall_cal_selfij(j1, kind_p1)
       else
          call coh_cal_selfij(j1, kind_p1)
       endif

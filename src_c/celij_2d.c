@@ -18,6 +18,7 @@
 #include "pre_celij_kgc_2d.h"
 #include "pre_celij_mls_2d.h"
 #include "pre_celij_shepard_2d.h"
+#include "wall_cal_celij.h"
 
 void celij_2d(struct sph_state *s, int iwhat, int j1, int j2, int kind_p1,
               int ini_kind_p2, int lx2)
@@ -52,6 +53,8 @@ void celij_2d(struct sph_state *s, int iwhat, int j1, int j2, int kind_p1,
         div_cal_celij(s, j1, j2, lx2);
     } else if (iwhat == SPH_PASS_KGC) {
         pre_celij_kgc_2d(s, j1, j2, kind_p1, ini_kind_p2, lx2);
+    } else if (iwhat == SPH_PASS_WALL) {
+        wall_cal_celij(s, j1, j2, kind_p1, ini_kind_p2, lx2);
     } else { /* SPH_PASS_ADHESION */
         coh_cal_celij(s, j1, j2, kind_p1, ini_kind_p2, lx2);
     }

@@ -15,6 +15,8 @@
 #include "fcurv_function.h"
 #include "norm_function.h"
 #include "rebuild_cells_2d.h"
+#include "wall_function.h"
+#include "wall_restore.h"
 
 int forces_2d(struct sph_state *s)
 {
@@ -25,6 +27,7 @@ int forces_2d(struct sph_state *s)
         return st;
     int msph = s->mi->i_microsph == 1;
     if (msph) {
+        wall_function(s);
         color_function(s);
         norm_function(s);
         div_function(s);
@@ -38,6 +41,7 @@ int forces_2d(struct sph_state *s)
     if (s->ii->iRiemannSolver != 0 && s->err.status == MSPH_ERUN)
         return MSPH_ERUN;
     if (msph) {
+        wall_restore(s);
         fcurv_function(s);
         cohesion_function(s);
     }

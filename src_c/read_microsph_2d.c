@@ -186,7 +186,40 @@ static int read_items(struct sph_state *s, const char *text, long size)
     }
     /* the geometry lines that may follow (ceiling, ncylinder, cylinder,
      * fluid_offset) describe what the generator put into IPART; they are
-     * not needed here and are not read */
+     * not needed here and are skipped; the wall treatment, the last line
+     * when the block gave one (docs/microsph.md "Wall treatment") */
+    mi->i_wall = 0;
+    mi->i_wall_top = 0;
+    mi->n_wall_cyl = 0;
+    while (pos < size) {
+        if ((st = next_line(s, text, size, &pos, &ml, "wall_treatment")) !=
+            MSPH_OK)
+            return st;
+        const char *key = ml.ntok > 0 ? ml.tok[0] : "";
+        if (strcmp(key, "ceiling") == 0) {
+            if ((st = parse(s, &ml, "ceiling", "IR", iv, rv)) != MSPH_OK)
+                return st;
+            mi->i_wall_top = iv[0] == 1;
+        } else if (strcmp(key, "cylinder") == 0) {
+            if ((st = parse(s, &ml, "cylinder", "RRR", iv, rv)) != MSPH_OK)
+                return st;
+            if (mi->n_wall_cyl >= NPHASE_MAX)
+                return bad(s, ml.line, "cylinder", "more than 8 cylinders");
+            int k = mi->n_wall_cyl++;
+            mr->wall_cx[k] = rv[0];
+            mr->wall_cz[k] = rv[1];
+            mr->wall_cr[k] = rv[2];
+        } else if (strcmp(key, "wall_treatment") == 0) {
+            if ((st = parse(s, &ml, "wall_treatment", "IRR", iv, rv)) !=
+                MSPH_OK)
+                return st;
+            if (iv[0] < 0 || iv[0] > 2)
+                return bad(s, ml.line, "wall_treatment", "must lie in 0..2");
+            mi->i_wall = iv[0];
+            mr->wall_xw = rv[1];
+            mr->wall_zw = rv[2];
+        }
+    }
     return MSPH_OK;
 }
 

@@ -10,6 +10,7 @@
 #include "pre_self_kgc_2d.h"
 #include "pre_self_mls_2d.h"
 #include "pre_self_shepard_2d.h"
+#include "wall_cal_selfij.h"
 #include "self_bc_dalrymple_2d.h"
 #include "self_bc_monaghan_riemannconservative_2d.h"
 #include "self_bc_monaghan_riemannnonconservative_2d.h"
@@ -48,6 +49,8 @@ void self_2d(struct sph_state *s, int iwhat, int j1, int kind_p1,
         div_cal_selfij(s, j1);
     } else if (iwhat == SPH_PASS_KGC) {
         pre_self_kgc_2d(s, j1, kind_p1, ini_kind_p2);
+    } else if (iwhat == SPH_PASS_WALL) {
+        wall_cal_selfij(s, j1, kind_p1);
     } else { /* SPH_PASS_ADHESION */
         coh_cal_selfij(s, j1, kind_p1);
     }

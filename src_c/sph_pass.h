@@ -15,8 +15,9 @@ enum sph_pass {
     SPH_PASS_NORMAL = 6,      /* colour gradient, the normal */
     SPH_PASS_CURVATURE = 7,   /* curvature sums */
     SPH_PASS_ADHESION = 8,    /* wall adhesion and fluid cohesion */
-    SPH_PASS_KGC = 9          /* ac_kgc_2d: the KGC matrix pass
+    SPH_PASS_KGC = 9,         /* ac_kgc_2d: the KGC matrix pass
                                  (riemann-and-corrections.md 3.1) */
+    SPH_PASS_WALL = 10        /* wall_function: the Adami wall sums */
 };
 
 /* the kernel correction of the force pass (INDAT line 40,

@@ -25,6 +25,9 @@ c     ------------------------------------------------------------------
             wp(i) = 0.
          endif
          if (i .ge. ms_ic1 .and. i .le. ms_ic2) up(i) = ms_uceil
+c        the wall layers above the ceiling line move with the lid
+         if (i .ge. ms_iw1 .and. i .le. ms_iw2 .and. ms_ln(15) .gt. 0
+     &        .and. zp(i) .gt. ncz*dz) up(i) = ms_uceil
          rhop(i) = rho0
          x = xp(i)
          z = zp(i)

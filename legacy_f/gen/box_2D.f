@@ -96,6 +96,7 @@ c --- container boundaries, then the Micro-SPH ceiling and cylinders
       endif
       call boundary_ceiling_2D
       call boundary_cylinder_2D
+      call boundary_wall_layers_2D
 
 c --- B5 .. B9 objects (moving-boundaries.md 8): walls, obstacles,
 c     wavemakers, gates, floating bodies (deck-format.md 4.6)

@@ -94,6 +94,9 @@ c     Micro-SPH block: absent; the defaults of docs/microsph.md
       ms_ncyl = 0
       ms_ic1 = 0
       ms_ic2 = -1
+      ms_iwall = 0
+      ms_iw1 = 0
+      ms_iw2 = -1
       ms_nexcl = 0
 
       iopt_gate1 = 0

@@ -31,7 +31,7 @@ c     ------------------------------------------------------------------
       data keys /'phases', 'coloured_phase', 'sigma', 'eps_n',
      &     'adhesion_model', 'beta', 'gamma', 'viscosity', 'rho0',
      &     'c0', 'gravity', 'body_force', 'interface_label', 'region',
-     &     'ceiling', 'cylinder', 'fluid_offset'/
+     &     'ceiling', 'cylinder', 'fluid_offset', 'wall_treatment'/
 
 c --- the first non-blank line: is it MICRO-SPH ?
       nblank = 0
@@ -110,7 +110,7 @@ c --- the option lines, up to END MICRO-SPH
      &        'phases, coloured_phase, sigma, eps_n, adhesion_model, '//
      &        'beta, gamma, viscosity, rho0, c0, gravity, '//
      &        'body_force, interface_label, region, ceiling, '//
-     &        'cylinder, fluid_offset)'//trim(hint))
+     &        'cylinder, fluid_offset, wall_treatment)'//trim(hint))
       endif
       it = keys(kw)
       if (kw .ne. 14 .and. kw .ne. 16 .and. ms_ln(kw) .gt. 0)
@@ -203,6 +203,25 @@ c --- the option lines, up to END MICRO-SPH
          call msph_vals('D', 2, 2, trim(it), n)
          ms_off(1) = dk_vd(1)
          ms_off(2) = dk_vd(2)
+      else if (kw .eq. 18) then
+         call msph_word(ist2, iend2)
+         if (iend2 .ge. ist2 .and.
+     &        msph_eq(dk_line(ist2:iend2), 'LEGACY')) then
+            ms_iwall = 0
+         else if (iend2 .ge. ist2 .and.
+     &           msph_eq(dk_line(ist2:iend2), 'ADAMI')) then
+            ms_iwall = 1
+         else if (iend2 .ge. ist2 .and.
+     &           msph_eq(dk_line(ist2:iend2), 'MORRIS')) then
+            ms_iwall = 2
+         else
+            lw = iend2 - ist2 + 1
+            if (lw .gt. 40) lw = 40
+            if (lw .lt. 0) lw = 0
+            call gen_fail(dk_lineno, trim(it), ''''//
+     &           dk_line(ist2:ist2+lw-1)//''' is not legacy, adami '//
+     &           'or morris')
+         endif
       else
          if (ms_nreg .ge. ms_nregmax) call gen_fail(dk_lineno,
      &        trim(it), 'more than '//trim(fmt_int(ms_nregmax))//

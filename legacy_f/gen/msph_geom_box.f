@@ -27,6 +27,18 @@ c     ------------------------------------------------------------------
      &        'z-periodicity (periodicity flags on line '//
      &        trim(fmt_int(ln_per))//')')
       endif
+      if (ms_ln(18) .gt. 0 .and. ms_iwall .ge. 1) then
+         if (IBC .eq. 1) call gen_fail(ms_ln(18), 'wall_treatment',
+     &        'adami needs dynamic boundaries (BC 2); repulsive '//
+     &        '(Monaghan) boundaries, BC 1, are not supported with it')
+         if (i_periodicOBs(3) .eq. 1) call gen_fail(ms_ln(18),
+     &        'wall_treatment', 'adami cannot be combined with '//
+     &        'z-periodicity (periodicity flags on line '//
+     &        trim(fmt_int(ln_per))//')')
+         if (tan_beta .ne. 0.) call gen_fail(ms_ln(18),
+     &        'wall_treatment', 'adami needs a flat floor (floor '//
+     &        'inclination 0)')
+      endif
       xt = ncx*dx
       zt = ncz*dz
       do k = 1, ms_ncyl

@@ -63,5 +63,9 @@ c     ------------------------------------------------------------------
          end do
          write(iu,*) 'fluid_offset', ms_off(1), ms_off(2)
       endif
+c     only when given: the treatment and the box N dx, L dz whose sides
+c     are the wall surfaces
+      if (ms_ln(18) .gt. 0) write(iu,*) 'wall_treatment', ms_iwall,
+     &     real(ncx*dx, 4), real(ncz*dz, 4)
       close(iu)
       end

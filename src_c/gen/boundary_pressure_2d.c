@@ -30,6 +30,10 @@ void boundary_pressure_2d(struct gen_state *g)
         }
         if (i >= g->ms_ic1 && i <= g->ms_ic2)
             g->up[i] = g->ms_uceil;
+        /* the wall layers above the ceiling line move with the lid */
+        if (i >= g->ms_iw1 && i <= g->ms_iw2 && g->ms_ln[14] > 0 &&
+            g->zp[i] > g->ncz * g->dz)
+            g->up[i] = g->ms_uceil;
         g->rhop[i] = g->rho0;
         x = g->xp[i];
         z = g->zp[i];

@@ -111,6 +111,7 @@ int box_2d(struct gen_state *g)
         GEN_TRY(boundary_dalrymple_2d(g));
     GEN_TRY(boundary_ceiling_2d(g));
     GEN_TRY(boundary_cylinder_2d(g));
+    GEN_TRY(boundary_wall_layers_2d(g));
 
     /* B5 .. B9 objects */
     GEN_TRY(ask_flag(g, "add interior wall",

@@ -24,6 +24,10 @@ int boundary_ceiling_2d(struct gen_state *g);
 /* boundary_cylinder_2d.c: the Micro-SPH cylinders, two rings each */
 int boundary_cylinder_2d(struct gen_state *g);
 
+/* boundary_wall_layers_2d.c: wall_treatment adami, the wall layers that
+ * fill the kernel support outside the box walls */
+int boundary_wall_layers_2d(struct gen_state *g);
+
 /* cylinder_ring_2d.c: one ring of radius r of cylinder k (0-based), the
  * angles 2 pi (j + s)/n */
 int cylinder_ring_2d(struct gen_state *g, int k, double r, double s);

@@ -26,7 +26,7 @@ static const char *const keys[MS_NKEY] = {
     "phases",  "coloured_phase", "sigma",           "eps_n", "adhesion_model",
     "beta",    "gamma",          "viscosity",       "rho0",  "c0",
     "gravity", "body_force",     "interface_label", "region", "ceiling",
-    "cylinder", "fluid_offset"};
+    "cylinder", "fluid_offset", "wall_treatment"};
 
 /* one option line, keyword kw (1-based), the position after the keyword */
 static int option(struct gen_state *g, int kw)
@@ -146,6 +146,19 @@ static int option(struct gen_state *g, int kw)
         GEN_TRY(msph_vals(g, 'D', 2, 2, it, &n));
         g->ms_off[0] = rd->vd[0];
         g->ms_off[1] = rd->vd[1];
+        break;
+    case 18:
+        msph_word(g, &ist2, &n2);
+        if (n2 > 0 && msph_eq(rd->line + ist2, n2, "LEGACY"))
+            g->ms_iwall = 0;
+        else if (n2 > 0 && msph_eq(rd->line + ist2, n2, "ADAMI"))
+            g->ms_iwall = 1;
+        else if (n2 > 0 && msph_eq(rd->line + ist2, n2, "MORRIS"))
+            g->ms_iwall = 2;
+        else
+            return gen_fail(g, MSPH_EINPUT, ln, it,
+                            "'%.*s' is not legacy, adami or morris",
+                            n2 > 40 ? 40 : n2, rd->line + ist2);
         break;
     default: {
         if (g->ms_nreg >= MS_NREGMAX)
@@ -316,7 +329,7 @@ int msph_block(struct gen_state *g)
                             "coloured_phase, sigma, eps_n, adhesion_model, "
                             "beta, gamma, viscosity, rho0, c0, gravity, "
                             "body_force, interface_label, region, ceiling, "
-                            "cylinder, fluid_offset)%s",
+                            "cylinder, fluid_offset, wall_treatment)%s",
                             n > 40 ? 40 : n, rd->line + ist,
                             msph_isnum(rd->line + ist, n)
                                 ? "; a number: is END MICRO-SPH missing "

@@ -30,6 +30,22 @@ int msph_geom_box(struct gen_state *g)
                             "(periodicity flags on line %s)",
                             fmt_int(g->ln_per).s);
     }
+    const int lw = g->ms_ln[17];
+    if (lw > 0 && g->ms_iwall >= 1) {
+        if (g->IBC == 1)
+            return gen_fail(g, MSPH_ESCOPE, lw, "wall_treatment",
+                            "adami needs dynamic boundaries (BC 2); "
+                            "repulsive (Monaghan) boundaries, BC 1, are not "
+                            "supported with it");
+        if (g->i_periodicOBs[2] == 1)
+            return gen_fail(g, MSPH_ESCOPE, lw, "wall_treatment",
+                            "adami cannot be combined with z-periodicity "
+                            "(periodicity flags on line %s)",
+                            fmt_int(g->ln_per).s);
+        if (g->tan_beta != 0.f)
+            return gen_fail(g, MSPH_ESCOPE, lw, "wall_treatment",
+                            "adami needs a flat floor (floor inclination 0)");
+    }
     const double xt = g->ncx * g->dx, zt = g->ncz * g->dz;
     for (int k = 0; k < g->ms_ncyl; k++) {
         const double xc = g->ms_cyl[k][0], zc = g->ms_cyl[k][1];

@@ -121,5 +121,15 @@ int write_microsph(struct gen_state *g)
             line_doubles(f, "cylinder", 3, g->ms_cyl[k]);
         line_doubles(f, "fluid_offset", 2, g->ms_off);
     }
+    /* only when given, so that every other MICROSPH stays as it was: the
+     * treatment and the box N dx, L dz whose sides are the wall surfaces */
+    if (g->ms_ln[17] > 0) {
+        float box[2] = {(float)(g->ncx * g->dx), (float)(g->ncz * g->dz)};
+        put_key(f, "wall_treatment");
+        put_int(f, g->ms_iwall);
+        put_real(f, box[0]);
+        put_real(f, box[1]);
+        fputc('\n', f);
+    }
     return close_out(g, "MICROSPH", f);
 }

@@ -392,7 +392,10 @@ enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
     X(int, i_visc_phases,    SCALAR, "1 when the phases' viscosities differ", "-") \
     X(int, iregion_phase,    REGION, "phase of region k", "-") \
     X(int, iregion_kind,     REGION, "kind of region k: 1 rectangle, 2 circle", "-") \
-    X(int, iregion_line,     REGION, "MICROSPH line of region k", "-")
+    X(int, iregion_line,     REGION, "MICROSPH line of region k", "-") \
+    X(int, i_wall,           SCALAR, "wall treatment: 0 legacy (Dalrymple), 1 adami, 2 morris (docs/microsph.md \"Wall treatment\")", "-") \
+    X(int, i_wall_top,       SCALAR, "1 when the box has a ceiling (wall surface at z = wall_zw)", "-") \
+    X(int, n_wall_cyl,       SCALAR, "number of cylinders whose surfaces bound the fluid", "-")
 
 #define SPH_MSPH_R(X) \
     X(float, sigma_st,     SCALAR, "surface tension coefficient sigma", "N/m") \
@@ -410,7 +413,12 @@ enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
     X(float, visc_pair,    SCALAR, "the run's pair viscosity (viscos_val, or the phases' common value); legacy_f also keeps the current pair's here, C keeps it in struct sph_pair", "- or m^2/s") \
     X(float, h_adh,        SCALAR, "adhesion support H = 2h", "m") \
     X(float, adh_c1,       SCALAR, "adhesion kernel 1 constant 0.007/H**2", "1/m^2") \
-    X(float, adh_c2,       SCALAR, "adhesion kernel 2 constant (32/pi)/H**3", "1/m^3")
+    X(float, adh_c2,       SCALAR, "adhesion kernel 2 constant (32/pi)/H**3", "1/m^3") \
+    X(float, wall_xw,      SCALAR, "wall surfaces: the box 0 .. wall_xw (N dx)", "m") \
+    X(float, wall_zw,      SCALAR, "wall surfaces: the box 0 .. wall_zw (L dz)", "m") \
+    X(float, wall_cx,      PHASE,  "wall surfaces: cylinder k centre x (at most 8 = nphase_max cylinders)", "m") \
+    X(float, wall_cz,      PHASE,  "wall surfaces: cylinder k centre z", "m") \
+    X(float, wall_cr,      PHASE,  "wall surfaces: cylinder k radius", "m")
 
 /* per particle */
 #define SPH_MSPH_PI(X) \
@@ -428,7 +436,17 @@ enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
     X(float, curv_den, PAR, "curvature denominator", "-") \
     X(float, curv,     PAR, "curvature k", "1/m") \
     X(float, fst_x,    PAR, "surface-tension force per unit volume x, sigma k n", "N/m^3") \
-    X(float, fst_z,    PAR, "surface-tension force per unit volume z", "N/m^3")
+    X(float, fst_z,    PAR, "surface-tension force per unit volume z", "N/m^3") \
+    X(float, wall_sw,  PAR, "Adami wall: sum over the fluid neighbours of W", "1/m^2") \
+    X(float, wall_su,  PAR, "Adami wall: sum of u_f W", "1/(m s)") \
+    X(float, wall_sv,  PAR, "Adami wall: sum of w_f W", "1/(m s)") \
+    X(float, wall_sp,  PAR, "Adami wall: sum of p_f W", "Pa/m^2") \
+    X(float, wall_sx,  PAR, "Adami wall: sum of rho_f (x_w - x_f) W", "kg/m^4") \
+    X(float, wall_sz,  PAR, "Adami wall: sum of rho_f (z_w - z_f) W", "kg/m^4") \
+    X(float, wall_sd,  PAR, "Adami wall: sum of d_f W", "1/m") \
+    X(float, wall_d,   PAR, "distance to the wall surfaces: fluid, the nearest (inside); boundary, into the wall (outside)", "m") \
+    X(float, wall_u0,  PAR, "Adami wall: the prescribed velocity x, kept while the pair loop sees the extrapolated one", "m/s") \
+    X(float, wall_w0,  PAR, "Adami wall: the prescribed velocity z", "m/s")
 
 /* ---- debugging dumps: steps at which dump_state_2D writes ---- */
 #define SPH_DUMPS(X) \

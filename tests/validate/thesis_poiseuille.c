@@ -37,6 +37,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <errno.h>
+#include <sys/stat.h>
 
 #include "run_folder.h"
 #include "validate.h"
@@ -127,7 +129,8 @@ static int measure_snapshot(const char *dir, const struct prun *r, int k,
     return MSPH_OK;
 }
 
-static int poiseuille(const char *dir, const char *outdir, msph_error *e)
+static int poiseuille(const char *dir, const char *outdir, double *l2s_out,
+                      double *l2e_out, msph_error *e)
 {
     struct prun r = {0};
     struct rf_microsph ms;
@@ -240,25 +243,49 @@ static int poiseuille(const char *dir, const char *outdir, msph_error *e)
             "%.5f l: the no-slip planes %.3f dz outside the wall lines\n",
             te, l2e, ts, l2s, ucs / r.u0, leff / r.l,
             0.5 * (leff - r.l) / r.in.dz);
-    /* 2 % (issue 6), argued: the steady centre velocity is F l_eff^2/(8 nu),
-     * so a no-slip plane displaced by d from the wall line changes the
-     * profile by about 4 d/l; 2 % allows d = l/200 = 0.2 dz at 40 rows,
-     * the precision to which a wall of particles can be said to sit half a
-     * spacing beyond the last fluid row.  The thesis reports 0.8 % at this
-     * resolution; the discretisation error of the SPH Laplacian (about
-     * (h/l)^2 = 0.2 % at h = 1.84 dz) is well inside. */
-    vrow(CASE, "l2_rel_err_steady", l2s, 0.0, 0.02);
-    /* the same 2 % at t = 0.05 s: the start-up is the same diffusion, the
-     * error relative to a profile half as fast (u_c = 0.37 u0); the
-     * weakly compressible start (the body force switched on at t = 0
-     * while the sound crosses l in l/c0 = 0.22 s) moves no fluid in z and
-     * adds no error of its own in this x-invariant flow */
-    vrow(CASE, "l2_rel_err_t0.05", l2e, 0.0, 0.02);
+    *l2s_out = l2s;
+    *l2e_out = l2e;
     return MSPH_OK;
 }
 
 int cmd_poiseuille(int n, char **arg, msph_error *e)
 {
-    (void)n;
-    return poiseuille(arg[0], arg[1], e);
+    double l2s, l2e, l2f = NAN, l2fe;
+    if (poiseuille(arg[0], arg[1], &l2s, &l2e, e) != MSPH_OK)
+        return e->status;
+    if (n == 3) {
+        /* the 40 x 80 run: its data in OUTDIR/40x80 */
+        char sub[1024];
+        snprintf(sub, sizeof sub, "%s/40x80", arg[1]);
+        if (mkdir(sub, 0777) != 0 && errno != EEXIST)
+            return msph_error_set(e, MSPH_EIO, sub, 0, NULL,
+                                  "cannot create (%s)", strerror(errno));
+        if (poiseuille(arg[2], sub, &l2f, &l2fe, e) != MSPH_OK)
+            return e->status;
+    }
+    /* 1 % (issue 16; 2 % in issue 6), argued: the steady centre velocity
+     * is F l_eff^2/(8 nu), so a no-slip plane displaced by d from the wall
+     * line changes the profile by about 4 d/l; 1 % allows d = l/400 =
+     * 0.1 dz at 40 rows.  The thesis reports 0.8 % at this resolution; the
+     * discretisation error of the SPH Laplacian (about (h/l)^2 = 0.2 % at
+     * h = 1.84 dz) is well inside. */
+    vrow(CASE, "l2_rel_err_steady", l2s, 0.0, 0.01);
+    /* 2 % at t = 0.05 s: the start-up is the same diffusion, the error
+     * relative to a profile half as fast (u_c = 0.37 u0); the weakly
+     * compressible start (the body force switched on at t = 0 while the
+     * sound crosses l in l/c0 = 0.22 s) moves no fluid in z and adds no
+     * error of its own in this x-invariant flow */
+    vrow(CASE, "l2_rel_err_t0.05", l2e, 0.0, 0.02);
+    if (n == 3) {
+        /* the issue's convergence: the 40 x 80 error at least 2.5 times
+         * smaller (order log2(2.5) = 1.32 or more) */
+        vrow(CASE, "l2_rel_err_steady_40x80", l2f, 0.0, l2s / 2.5);
+        double order = log(l2s / l2f) / log(2.0);
+        fprintf(stderr, CASE ": 40 x 80: steady L2 = %.5f, t = 0.05 s L2 = "
+                "%.5f; convergence order log2(L2_20x40/L2_40x80) = %.3f\n",
+                l2f, l2fe, order);
+        /* order >= 1.3: the row's interval is 1.3 .. 21.3 */
+        vrow(CASE, "convergence_order", order, 11.3, 10.0);
+    }
+    return MSPH_OK;
 }

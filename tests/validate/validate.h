@@ -34,6 +34,7 @@ int cmd_kernels(int n, char **arg, msph_error *e);
 int cmd_disc(int n, char **arg, msph_error *e);
 int cmd_laplace(int n, char **arg, msph_error *e);
 int cmd_poiseuille(int n, char **arg, msph_error *e);
+int cmd_couette(int n, char **arg, msph_error *e);
 int cmd_cavity(int n, char **arg, msph_error *e);
 int cmd_dambreak(int n, char **arg, msph_error *e);
 int cmd_cylinder(int n, char **arg, msph_error *e);
