@@ -187,6 +187,8 @@ c     ---- derived constants, in the legacy order (17.1) ----
          adh = Awen
       endif
       eta = 0.1*h
+c     viscous_eta (docs/microsph.md "Wall treatment")
+      if (i_microsph .eq. 1 .and. visc_eta .gt. 0.) eta = visc_eta*h
       eta2 = eta*eta
       if (i_microsph .eq. 0) then
          grx = 0.

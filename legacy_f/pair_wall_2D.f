@@ -13,6 +13,14 @@ c     add nothing.  Twin of src_c/pair_wall_2d.h.
 
       if ((i .le. nb) .eqv. (j .le. nb)) return
       call kernel_2D(drx, drz, rr2, frx, frz, Wab)
+      if (i_wall_stage .eq. 2) then
+         if (i .le. nb) then
+            call wall_fix_2D(i, j, -frx, -frz, Wab)
+         else
+            call wall_fix_2D(j, i, frx, frz, Wab)
+         endif
+         return
+      endif
       if (i .le. nb) then
          call wall_add_2D(i, j, real(drx), real(drz), Wab)
       else
@@ -20,20 +28,39 @@ c     add nothing.  Twin of src_c/pair_wall_2d.h.
       endif
       end
 
-c     wall_add_2D -- the sums of boundary particle b from fluid
-c     particle f at separation (rx, rz) = x_b - x_f, kernel value w
-      subroutine wall_add_2D(b, f, rx, rz, w)
+c     wall_add_2D -- the sums of boundary particle ib from fluid
+c     particle jf at separation (rx, rz) = x_ib - x_jf, kernel value w
+      subroutine wall_add_2D(ib, jf, rx, rz, w)
       include 'common.2D'
-      integer b, f
+      integer ib, jf
       real rx, rz, w
       real rw
 
-      rw = rhop(f)*w
-      wall_sw(b) = wall_sw(b) + w
-      wall_sd(b) = wall_sd(b) + wall_d(f)*w
-      wall_su(b) = wall_su(b) + up(f)*w
-      wall_sv(b) = wall_sv(b) + wp(f)*w
-      wall_sp(b) = wall_sp(b) + p(f)*w
-      wall_sx(b) = wall_sx(b) + rx*rw
-      wall_sz(b) = wall_sz(b) + rz*rw
+      rw = rhop(jf)*w
+      wall_sw(ib) = wall_sw(ib) + w
+      wall_sd(ib) = wall_sd(ib) + wall_d(jf)*w
+      wall_su(ib) = wall_su(ib) + up(jf)*w
+      wall_sv(ib) = wall_sv(ib) + wp(jf)*w
+      wall_sp(ib) = wall_sp(ib) + p(jf)*w
+      wall_sx(ib) = wall_sx(ib) + rx*rw
+      wall_sz(ib) = wall_sz(ib) + rz*rw
+      end
+
+c     wall_fix_2D -- stage 2 (wall_restore): fluid particle jf's density
+c     rate and XSPH velocity back to the prescribed velocity of wall
+c     particle ib, D = v_ib(extrapolated) - v_ib(prescribed):
+c     rdot += m_ib D.grad W, ux -= eps m_ib D W 2/(rho_jf + rho_ib);
+c     (gx, gz) = grad_jf W
+      subroutine wall_fix_2D(ib, jf, gx, gz, w)
+      include 'common.2D'
+      integer ib, jf
+      real gx, gz, w
+      real ddx, ddz, fx
+
+      ddx = up(ib) - wall_u0(ib)
+      ddz = wp(ib) - wall_w0(ib)
+      rdot(jf) = rdot(jf) + pm(ib)*(ddx*gx + ddz*gz)
+      fx = eps*(pm(ib)*w*(2./(rhop(jf) + rhop(ib))))
+      ux(jf) = ux(jf) - ddx*fx
+      wx(jf) = wx(jf) - ddz*fx
       end

@@ -101,6 +101,7 @@ c     last line (docs/microsph.md "Wall treatment")
       i_wall = 0
       i_wall_top = 0
       n_wall_cyl = 0
+      visc_eta = 0.
  40   read(17, '(a)', iostat = ios) line
       if (ios .ne. 0) goto 50
       nl = nl + 1
@@ -119,6 +120,12 @@ c     last line (docs/microsph.md "Wall treatment")
          wall_cx(n_wall_cyl) = v(1)
          wall_cz(n_wall_cyl) = v(2)
          wall_cr(n_wall_cyl) = v(3)
+      else if (key .eq. 'viscous_eta') then
+         read(line, *, iostat = ios) key, visc_eta
+         call msph_check_2D(ios, key, 'viscous_eta', nl, line)
+         if (.not. (visc_eta .gt. 0. .and. visc_eta .le. 1.))
+     &        call error_2D('MICROSPH', nl, 'viscous_eta',
+     &        'must lie in (0, 1]')
       else if (key .eq. 'wall_treatment') then
          read(line, *, iostat = ios) key, i_wall, v(1), v(2)
          call msph_check_2D(ios, key, 'wall_treatment', nl, line)

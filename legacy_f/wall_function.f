@@ -15,7 +15,7 @@ c     src_c/wall_function.c, the same arithmetic in the same order.
       real ratio_min, ratio_max
       parameter (ratio_min = 1.0e-3, ratio_max = 8.0)
       integer i, ib
-      real gx, gz, ogam, u0, w0, sw, ut, wt, pw, ex, dt, ratio, rho
+      real gx, gz, ogam, u0, w0, sw, ut, wt, pw, ex, dav, ratio, rho
       real wall_distance_2D
 
       if (i_wall .lt. 1) return
@@ -31,6 +31,7 @@ c     src_c/wall_function.c, the same arithmetic in the same order.
          wall_sx(ib) = 0.
          wall_sz(ib) = 0.
       enddo
+      i_wall_stage = 1
       call cell_pairs_2D(10)
       gx = grx + body_fx
       gz = grz + body_fz
@@ -51,10 +52,10 @@ c     src_c/wall_function.c, the same arithmetic in the same order.
          endif
          ex = 1.
          if (i_wall .eq. 2) then
-            dt = 0.
-            if (sw .gt. 0.) dt = wall_sd(ib)/sw
+            dav = 0.
+            if (sw .gt. 0.) dav = wall_sd(ib)/sw
             ex = 0.
-            if (dt .gt. 0.) ex = wall_d(ib)/dt
+            if (dav .gt. 0.) ex = wall_d(ib)/dav
             if (ex .gt. ratio_max) ex = ratio_max
          endif
          up(ib) = u0 - ex*(ut - u0)

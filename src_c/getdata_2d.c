@@ -160,6 +160,8 @@ static void constants(struct sph_state *s)
         break;
     }
     cr->eta = 0.1f * h;
+    if (s->mi->i_microsph == 1 && s->mr->visc_eta > 0.0f)
+        cr->eta = s->mr->visc_eta * h; /* viscous_eta (docs/microsph.md) */
     cr->eta2 = cr->eta * cr->eta;
     if (s->mi->i_microsph == 0) {
         cr->grx = 0.0f;

@@ -26,6 +26,21 @@ static inline void pair_wall_add(struct sph_state *s, int b, int f, float rx,
     s->wall_sz[b] = s->wall_sz[b] + rz * rw;
 }
 
+/* stage 2: fluid particle f's density rate and XSPH velocity back to the
+ * prescribed velocity of wall particle b (the force pass saw the
+ * extrapolated one): with D = v_b(extrapolated) - v_b(prescribed),
+ * rdot_f += m_b D . grad_f W and ux_f -= eps m_b D W 2/(rho_f + rho_b);
+ * (gx, gz) = grad_f W */
+static inline void pair_wall_fix(struct sph_state *s, int b, int f, float gx,
+                                 float gz, float w)
+{
+    float dx = s->up[b] - s->wall_u0[b], dz = s->wp[b] - s->wall_w0[b];
+    s->rdot[f] = s->rdot[f] + s->pm[b] * (dx * gx + dz * gz);
+    float fx = s->ir->eps * (s->pm[b] * w * (2.0f / (s->rhop[f] + s->rhop[b])));
+    s->ux[f] = s->ux[f] - dx * fx;
+    s->wx[f] = s->wx[f] - dz * fx;
+}
+
 static inline __attribute__((always_inline)) void
 pair_wall_2d(struct sph_state *s, struct sph_visit_acc *acc,
              struct sph_combo combo, int i, int j, xz_t drx, xz_t drz,
@@ -37,6 +52,13 @@ pair_wall_2d(struct sph_state *s, struct sph_visit_acc *acc,
         return;
     float frx, frz, wab;
     kernel_2d_of(combo.kernel, s, drx, drz, rr2, &frx, &frz, &wab);
+    if (s->mi->i_wall_stage == 2) {
+        if (i <= nb)
+            pair_wall_fix(s, i, j, -frx, -frz, wab);
+        else
+            pair_wall_fix(s, j, i, frx, frz, wab);
+        return;
+    }
     if (i <= nb)
         pair_wall_add(s, i, j, (float)drx, (float)drz, wab);
     else

@@ -191,6 +191,7 @@ static int read_items(struct sph_state *s, const char *text, long size)
     mi->i_wall = 0;
     mi->i_wall_top = 0;
     mi->n_wall_cyl = 0;
+    mr->visc_eta = 0.0f;
     while (pos < size) {
         if ((st = next_line(s, text, size, &pos, &ml, "wall_treatment")) !=
             MSPH_OK)
@@ -209,6 +210,12 @@ static int read_items(struct sph_state *s, const char *text, long size)
             mr->wall_cx[k] = rv[0];
             mr->wall_cz[k] = rv[1];
             mr->wall_cr[k] = rv[2];
+        } else if (strcmp(key, "viscous_eta") == 0) {
+            if ((st = parse(s, &ml, "viscous_eta", "R", iv, rv)) != MSPH_OK)
+                return st;
+            if (!(rv[0] > 0.0f && rv[0] <= 1.0f))
+                return bad(s, ml.line, "viscous_eta", "must lie in (0, 1]");
+            mr->visc_eta = rv[0];
         } else if (strcmp(key, "wall_treatment") == 0) {
             if ((st = parse(s, &ml, "wall_treatment", "IRR", iv, rv)) !=
                 MSPH_OK)

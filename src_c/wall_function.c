@@ -83,6 +83,7 @@ void wall_function(struct sph_state *s)
         s->wall_sx[b] = 0.0f;
         s->wall_sz[b] = 0.0f;
     }
+    s->mi->i_wall_stage = 1;
     cell_pairs_2d(s, SPH_PASS_WALL);
     float gx = s->cr->grx + s->mr->body_fx;
     float gz = s->cr->grz + s->mr->body_fz;

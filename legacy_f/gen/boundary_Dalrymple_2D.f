@@ -13,6 +13,8 @@ c     ------------------------------------------------------------------
 
       N = ncx
       L = ncz
+c     wall_treatment: the walls of boundary_wall_layers_2D
+      if (ms_iwall .ge. 1) return
       if (i_periodicOBs(1) .ne. 1) then
          write(6,*) ' left wall starts at ', np+1
          do k = 0, L

@@ -14,7 +14,7 @@ c     ------------------------------------------------------------------
       include 'common_gen.2D'
       integer ilast
 
-      if (ms_ln(15) .eq. 0) return
+      if (ms_ln(15) .eq. 0 .or. ms_iwall .ge. 1) return
       gen_item = 'ceiling'
       gen_line = ms_ln(15)
       if (i_periodicOBs(1) .eq. 1) then

@@ -14,6 +14,7 @@ c     of their creation and have m = rho*dr with both BCs (6.2).
 c     ------------------------------------------------------------------
       include 'common_gen.2D'
       integer i, ncorr
+      logical wl
       real dr, pdum, mdum
       double precision x, z
 
@@ -25,9 +26,11 @@ c     ------------------------------------------------------------------
             wp(i) = 0.
          endif
          if (i .ge. ms_ic1 .and. i .le. ms_ic2) up(i) = ms_uceil
-c        the wall layers above the ceiling line move with the lid
-         if (i .ge. ms_iw1 .and. i .le. ms_iw2 .and. ms_ln(15) .gt. 0
-     &        .and. zp(i) .gt. ncz*dz) up(i) = ms_uceil
+c        wall_treatment walls: those above the ceiling line, over the
+c        box, are the lid
+         wl = i .ge. ms_iw1 .and. i .le. ms_iw2
+         if (wl .and. ms_ln(15) .gt. 0 .and. zp(i) .gt. ncz*dz .and.
+     &        xp(i) .ge. 0.d0 .and. xp(i) .le. ncx*dx) up(i) = ms_uceil
          rhop(i) = rho0
          x = xp(i)
          z = zp(i)
@@ -39,7 +42,14 @@ c        the wall layers above the ceiling line move with the lid
             endif
          endif
          pp(i) = B*((rhop(i)/rho0)**gamma - 1.)
-         if (IBC .eq. 1 .or. i .gt. nbfm) then
+         if (wl) then
+c           a cell dx dz / m^2 (boundary_wall_layers_2D)
+            if (lattice .eq. 2) then
+               pm(i) = 0.25*rhop(i)*dr
+            else
+               pm(i) = rhop(i)*dr
+            endif
+         else if (IBC .eq. 1 .or. i .gt. nbfm) then
             pm(i) = rhop(i)*dr
          else
             pm(i) = 0.5*rhop(i)*dr

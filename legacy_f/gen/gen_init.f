@@ -95,6 +95,7 @@ c     Micro-SPH block: absent; the defaults of docs/microsph.md
       ms_ic1 = 0
       ms_ic2 = -1
       ms_iwall = 0
+      ms_eta = 0.
       ms_iw1 = 0
       ms_iw2 = -1
       ms_nexcl = 0

@@ -31,7 +31,8 @@ c     ------------------------------------------------------------------
       data keys /'phases', 'coloured_phase', 'sigma', 'eps_n',
      &     'adhesion_model', 'beta', 'gamma', 'viscosity', 'rho0',
      &     'c0', 'gravity', 'body_force', 'interface_label', 'region',
-     &     'ceiling', 'cylinder', 'fluid_offset', 'wall_treatment'/
+     &     'ceiling', 'cylinder', 'fluid_offset', 'wall_treatment',
+     &     'viscous_eta'/
 
 c --- the first non-blank line: is it MICRO-SPH ?
       nblank = 0
@@ -110,7 +111,8 @@ c --- the option lines, up to END MICRO-SPH
      &        'phases, coloured_phase, sigma, eps_n, adhesion_model, '//
      &        'beta, gamma, viscosity, rho0, c0, gravity, '//
      &        'body_force, interface_label, region, ceiling, '//
-     &        'cylinder, fluid_offset, wall_treatment)'//trim(hint))
+     &        'cylinder, fluid_offset, wall_treatment, '//
+     &        'viscous_eta)'//trim(hint))
       endif
       it = keys(kw)
       if (kw .ne. 14 .and. kw .ne. 16 .and. ms_ln(kw) .gt. 0)
@@ -203,6 +205,12 @@ c --- the option lines, up to END MICRO-SPH
          call msph_vals('D', 2, 2, trim(it), n)
          ms_off(1) = dk_vd(1)
          ms_off(2) = dk_vd(2)
+      else if (kw .eq. 19) then
+         call msph_vals('R', 1, 1, trim(it), n)
+         ms_eta = dk_vr(1)
+         if (.not. (ms_eta .gt. 0. .and. ms_eta .le. 1.))
+     &        call gen_fail(dk_lineno, trim(it), 'eta/h = '//
+     &        trim(fmt_real(ms_eta))//' must lie in (0, 1]')
       else if (kw .eq. 18) then
          call msph_word(ist2, iend2)
          if (iend2 .ge. ist2 .and.

@@ -67,5 +67,6 @@ c     only when given: the treatment and the box N dx, L dz whose sides
 c     are the wall surfaces
       if (ms_ln(18) .gt. 0) write(iu,*) 'wall_treatment', ms_iwall,
      &     real(ncx*dx, 4), real(ncz*dz, 4)
+      if (ms_ln(19) .gt. 0) write(iu,*) 'viscous_eta', ms_eta
       close(iu)
       end

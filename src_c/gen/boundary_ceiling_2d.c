@@ -17,8 +17,8 @@ int boundary_ceiling_2d(struct gen_state *g)
 {
     int ilast;
 
-    if (g->ms_ln[14] == 0)
-        return MSPH_OK;
+    if (g->ms_ln[14] == 0 || g->ms_iwall >= 1)
+        return MSPH_OK; /* with wall_treatment: boundary_wall_layers_2d */
     snprintf(g->gen_item, sizeof g->gen_item, "ceiling");
     g->gen_line = g->ms_ln[14];
     if (g->i_periodicOBs[0] == 1)

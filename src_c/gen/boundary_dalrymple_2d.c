@@ -14,6 +14,8 @@ int boundary_dalrymple_2d(struct gen_state *g)
 
     N = g->ncx;
     L = g->ncz;
+    if (g->ms_iwall >= 1)
+        return MSPH_OK; /* the walls of boundary_wall_layers_2d */
     if (g->i_periodicOBs[0] != 1) {
         gen_log_list(g, "ci", " left wall starts at ", g->np + 1);
         for (k = 0; k <= L; k++)

@@ -30,9 +30,11 @@ void boundary_pressure_2d(struct gen_state *g)
         }
         if (i >= g->ms_ic1 && i <= g->ms_ic2)
             g->up[i] = g->ms_uceil;
-        /* the wall layers above the ceiling line move with the lid */
-        if (i >= g->ms_iw1 && i <= g->ms_iw2 && g->ms_ln[14] > 0 &&
-            g->zp[i] > g->ncz * g->dz)
+        /* wall_treatment walls: those above the ceiling line, over the
+         * box, are the lid */
+        int wl = i >= g->ms_iw1 && i <= g->ms_iw2;
+        if (wl && g->ms_ln[14] > 0 && g->zp[i] > g->ncz * g->dz &&
+            g->xp[i] >= 0.0 && g->xp[i] <= g->ncx * g->dx)
             g->up[i] = g->ms_uceil;
         g->rhop[i] = g->rho0;
         x = g->xp[i];
@@ -44,7 +46,10 @@ void boundary_pressure_2d(struct gen_state *g)
             }
         }
         g->pp[i] = g->B * (powf(g->rhop[i] / g->rho0, g->gamma) - 1.f);
-        if (g->IBC == 1)
+        if (wl) /* a cell dx dz / m^2 (boundary_wall_layers_2d) */
+            g->pm[i] = g->lattice == 2 ? 0.25f * g->rhop[i] * dr
+                                       : g->rhop[i] * dr;
+        else if (g->IBC == 1)
             g->pm[i] = g->rhop[i] * dr;
         else if (i <= g->nbfm)
             g->pm[i] = 0.5f * g->rhop[i] * dr;

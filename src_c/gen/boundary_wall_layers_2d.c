@@ -1,80 +1,52 @@
-/* boundary_wall_layers_2d.c -- wall_treatment adami (docs/microsph.md,
- * "Wall treatment"): the wall particles that fill the kernel support
- * outside the BOX walls and the ceiling, so that the wall's extrapolated
- * velocity and pressure (Adami, Hu & Adams 2012) act over the whole
- * support.  The Dalrymple walls (particle-generation.md 3.1) are points of
- * one staggered lattice, A = (i dx, k dz) and B = ((i+1/2) dx, (k+1/2) dz);
- * this routine adds every lattice point within WALL_DEPTH spacings outside
- * the box (x-periodic: below the floor and above the ceiling only) that
- * is neither inside the box nor one of the legacy wall points: rows below
- * the floor, above the ceiling (with one), columns beside the side walls,
- * and the corners (the two top corner points (-dx/2, (L+1/2) dz) and
- * ((N+1/2) dx, (L+1/2) dz) that the legacy walls leave open included).
- * Row by row from the bottom, in x order; positions in double.  Their
- * mass, density and pressure are those of every Dalrymple wall particle
- * (boundary_pressure_2d); the points above the ceiling line move with
- * the lid.  Nothing without wall_treatment adami or morris. */
+/* boundary_wall_layers_2d.c -- wall_treatment adami or morris
+ * (legacy_f/gen/boundary_wall_layers_2D.f; docs/microsph.md "Wall
+ * treatment"): the walls of the box, in place of the Dalrymple two-layer
+ * walls (boundary_dalrymple_2d and boundary_ceiling_2d place nothing with
+ * the keyword).  The wall particles tile the solid outside the box, to a
+ * depth of WALL_DEPTH spacings, with cells of sx = dx/m by sz = dz/m
+ * (m = 1 for the SC lattice, 2 for BCC): one particle at the centre of
+ * every cell ((i+1/2) sx, (k+1/2) sz) that lies outside the box 0 .. N dx,
+ * 0 .. L dz (x-periodic: below the floor and above the ceiling only; no
+ * ceiling: nothing above L dz), so the wall surfaces are exactly the box
+ * sides, the corners are closed, and with the SC lattice a cell-centred
+ * fluid has its mirror image in the wall.  The x range of the wall
+ * particles is N dx - sx, so the legacy period (that range plus m_f dx,
+ * spec algorithm.md 12) is N dx for both lattices.  Row by row from the
+ * bottom, in x order, positions in double; boundary_pressure_2d gives them
+ * the mass rho dx dz/m^2 and u = U to those above the ceiling line within
+ * 0 .. N dx (the lid).  Nothing without the keyword. */
 #include <stdio.h>
 
 #include "gen_msg.h"
 #include "gen_particles.h"
 
 /* the wall thickness in spacings: fills the support 2h of a fluid row
- * half a spacing from the wall line for h <= 2.25 dz */
+ * half a spacing from the wall for h <= 2.25 dz */
 enum { WALL_DEPTH = 4 };
-
-/* 1 when the lattice point (i, k) of kind b (0 A, 1 B) is a legacy wall
- * point or lies inside the box */
-static int skip_point(const struct gen_state *g, int b, int i, int k)
-{
-    const int N = g->ncx, L = g->ncz, per = g->i_periodicOBs[0] == 1;
-    const int ceil = g->ms_ln[14] > 0;
-    if (b == 0) {
-        if (k > 0 && k < L && (per || (i > 0 && i < N)))
-            return 1; /* inside */
-        if (k >= 0 && k <= L && !per && (i == 0 || i == N))
-            return 1; /* side walls */
-        if (k == 0 || (ceil && k == L))
-            return per || (i > 0 && i < N); /* floor, ceiling */
-        return 0;
-    }
-    if (k >= 0 && k <= L - 1 && (per || (i >= 0 && i <= N - 1)))
-        return 1; /* inside */
-    if (k >= -1 && k <= L - 1 && !per && (i == -1 || i == N))
-        return 1; /* side walls */
-    if (k == -1 || (ceil && k == L))
-        return per || (i >= 0 && i <= N - 1); /* floor, ceiling */
-    return 0;
-}
 
 int boundary_wall_layers_2d(struct gen_state *g)
 {
     if (g->ms_iwall < 1)
         return MSPH_OK;
     const int N = g->ncx, L = g->ncz, per = g->i_periodicOBs[0] == 1;
-    const int D = WALL_DEPTH;
-    const double dx = g->dx, dz = g->dz;
-    /* the top: D spacings above the ceiling, else the side walls' top */
-    const int ktop = g->ms_ln[14] > 0 ? L + D : L;
+    const int top = g->ms_ln[14] > 0, m = g->lattice == 2 ? 2 : 1;
+    const int D = WALL_DEPTH * m;
+    const double sx = g->dx / m, sz = g->dz / m;
+    /* cells k = -D .. L m + D - 1 (no ceiling: .. L m - 1), i = -D ..
+     * N m + D - 1 (x-periodic: 0 .. N m - 1) */
+    const int k1 = top ? L * m + D - 1 : L * m - 1;
+    const int i0 = per ? 0 : -D, i1 = per ? N * m - 1 : N * m + D - 1;
     snprintf(g->gen_item, sizeof g->gen_item, "wall_treatment");
     g->gen_line = g->ms_ln[17];
-    gen_log_list(g, "ci", " wall layers start at ", g->np + 1);
+    gen_log_list(g, "ci", " walls start at ", g->np + 1);
     g->ms_iw1 = g->np + 1;
-    /* half-spacing rows 2k (A) and 2k+1 (B), from z = -D dz up */
-    for (int r = -2 * D; r <= 2 * ktop; r++) {
-        const int b = r & 1, k = b ? (r - 1) / 2 : r / 2;
-        if (b && k >= ktop)
-            break;
-        const int i0 = per ? (b ? 0 : 1) : -D;
-        const int i1 = per ? (b ? N - 1 : N) : (b ? N + D - 1 : N + D);
+    for (int k = -D; k <= k1; k++)
         for (int i = i0; i <= i1; i++) {
-            if (skip_point(g, b, i, k))
-                continue;
-            const double x = b ? (i + 0.5) * dx : i * dx;
-            const double z = b ? (k + 0.5) * dz : k * dz;
-            GEN_TRY(add_particle(g, x, z));
+            int inx = i >= 0 && i <= N * m - 1, inz = k >= 0 && k <= L * m - 1;
+            if (inz && inx)
+                continue; /* inside the box */
+            GEN_TRY(add_particle(g, (i + 0.5) * sx, (k + 0.5) * sz));
         }
-    }
     g->ms_iw2 = g->np;
     g->nbf = g->np;
     return MSPH_OK;

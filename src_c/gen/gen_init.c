@@ -100,6 +100,7 @@ void gen_init(struct gen_state *g, const char *deck, const char *text,
     g->ms_ic1 = 0;
     g->ms_ic2 = -1;
     g->ms_iwall = 0;
+    g->ms_eta = 0.f;
     g->ms_iw1 = 0;
     g->ms_iw2 = -1;
     g->ms_nexcl = 0;

@@ -29,7 +29,7 @@
 
 /* limits of the Micro-SPH block (common_gen.2D): keywords, phases, regions,
  * cylinders */
-#define MS_NKEY 18
+#define MS_NKEY 19
 #define MS_NPHMAX 8
 #define MS_NREGMAX 32
 #define MS_NCYLMAX 8
@@ -134,6 +134,8 @@ struct gen_state {
     /* keyword 18 wall_treatment: 0 legacy, 1 adami (docs/microsph.md
      * "Wall treatment"); the extra wall layers are ms_iw1..ms_iw2 */
     int ms_iwall, ms_iw1, ms_iw2;
+    /* keyword 19 viscous_eta: eta/h of the laminar viscosity */
+    float ms_eta;
     double ms_cyl[MS_NCYLMAX][3], ms_off[2];
 
     /* objects (moving-boundaries.md 8): BEACH flat length vlx1 (0 in a

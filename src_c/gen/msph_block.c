@@ -26,7 +26,7 @@ static const char *const keys[MS_NKEY] = {
     "phases",  "coloured_phase", "sigma",           "eps_n", "adhesion_model",
     "beta",    "gamma",          "viscosity",       "rho0",  "c0",
     "gravity", "body_force",     "interface_label", "region", "ceiling",
-    "cylinder", "fluid_offset", "wall_treatment"};
+    "cylinder", "fluid_offset", "wall_treatment", "viscous_eta"};
 
 /* one option line, keyword kw (1-based), the position after the keyword */
 static int option(struct gen_state *g, int kw)
@@ -146,6 +146,14 @@ static int option(struct gen_state *g, int kw)
         GEN_TRY(msph_vals(g, 'D', 2, 2, it, &n));
         g->ms_off[0] = rd->vd[0];
         g->ms_off[1] = rd->vd[1];
+        break;
+    case 19:
+        GEN_TRY(msph_vals(g, 'R', 1, 1, it, &n));
+        g->ms_eta = vr[0];
+        if (!(g->ms_eta > 0.f && g->ms_eta <= 1.f))
+            return gen_fail(g, MSPH_EINPUT, ln, it,
+                            "eta/h = %s must lie in (0, 1]",
+                            fmt_real(g->ms_eta).s);
         break;
     case 18:
         msph_word(g, &ist2, &n2);
@@ -329,7 +337,7 @@ int msph_block(struct gen_state *g)
                             "coloured_phase, sigma, eps_n, adhesion_model, "
                             "beta, gamma, viscosity, rho0, c0, gravity, "
                             "body_force, interface_label, region, ceiling, "
-                            "cylinder, fluid_offset, wall_treatment)%s",
+                            "cylinder, fluid_offset, wall_treatment, viscous_eta)%s",
                             n > 40 ? 40 : n, rd->line + ist,
                             msph_isnum(rd->line + ist, n)
                                 ? "; a number: is END MICRO-SPH missing "

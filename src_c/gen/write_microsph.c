@@ -131,5 +131,7 @@ int write_microsph(struct gen_state *g)
         put_real(f, box[1]);
         fputc('\n', f);
     }
+    if (g->ms_ln[18] > 0)
+        line_reals(f, "viscous_eta", 1, &g->ms_eta);
     return close_out(g, "MICROSPH", f);
 }

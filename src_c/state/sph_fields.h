@@ -395,7 +395,8 @@ enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
     X(int, iregion_line,     REGION, "MICROSPH line of region k", "-") \
     X(int, i_wall,           SCALAR, "wall treatment: 0 legacy (Dalrymple), 1 adami, 2 morris (docs/microsph.md \"Wall treatment\")", "-") \
     X(int, i_wall_top,       SCALAR, "1 when the box has a ceiling (wall surface at z = wall_zw)", "-") \
-    X(int, n_wall_cyl,       SCALAR, "number of cylinders whose surfaces bound the fluid", "-")
+    X(int, n_wall_cyl,       SCALAR, "number of cylinders whose surfaces bound the fluid", "-") \
+    X(int, i_wall_stage,     SCALAR, "what the wall pass does: 1 the Shepard sums (wall_function), 2 the continuity and XSPH terms back to the prescribed wall velocity (wall_restore)", "-")
 
 #define SPH_MSPH_R(X) \
     X(float, sigma_st,     SCALAR, "surface tension coefficient sigma", "N/m") \
@@ -414,6 +415,7 @@ enum { SPH_PARAMS(SPH_PARAM_ENUM) NDUMP_MAX = 64 /* idump_steps(64) */ };
     X(float, h_adh,        SCALAR, "adhesion support H = 2h", "m") \
     X(float, adh_c1,       SCALAR, "adhesion kernel 1 constant 0.007/H**2", "1/m^2") \
     X(float, adh_c2,       SCALAR, "adhesion kernel 2 constant (32/pi)/H**3", "1/m^3") \
+    X(float, visc_eta,     SCALAR, "MICROSPH viscous_eta: eta/h of the laminar viscosity's r**2 + eta**2 (0: not given, the legacy 0.1)", "-") \
     X(float, wall_xw,      SCALAR, "wall surfaces: the box 0 .. wall_xw (N dx)", "m") \
     X(float, wall_zw,      SCALAR, "wall surfaces: the box 0 .. wall_zw (L dz)", "m") \
     X(float, wall_cx,      PHASE,  "wall surfaces: cylinder k centre x (at most 8 = nphase_max cylinders)", "m") \

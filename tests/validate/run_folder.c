@@ -79,7 +79,10 @@ int rf_read_microsph(const char *dir, struct rf_microsph *ms, msph_error *e)
             continue;
         const char *rest = p + used;
         int ok = 1;
-        if (!strcmp(key, "sigma")) {
+        if (!strcmp(key, "wall_treatment")) {
+            ok = sscanf(rest, "%d %lf %lf", &ms->wall_treatment,
+                        &ms->wall_box[0], &ms->wall_box[1]) == 3;
+        } else if (!strcmp(key, "sigma")) {
             ok = sscanf(rest, "%lf", &ms->sigma) == 1;
             have_sigma = ok;
         } else if (!strcmp(key, "body_force")) {

@@ -41,6 +41,8 @@ struct rf_microsph {
     int coloured_phase;
     int ndisc;
     struct rf_disc disc; /* the last circle region (it overrides the others) */
+    int wall_treatment;  /* MICROSPH wall_treatment: 0 none / legacy, 1, 2 */
+    double wall_box[2];  /* its box N dx, L dz: the wall surfaces */
 };
 
 /* one snapshot: PART_nnnn (columns x z u w rho p m) and CPART_nnnn

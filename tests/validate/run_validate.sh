@@ -15,7 +15,7 @@ set -u
 cd "$REPO"
 out=$REPO/build/validation
 V=$BIN/msph-validate
-ALL_CASES="adhesion_kernel static_disc laplace poiseuille cavity_re100 dambreak
+ALL_CASES="adhesion_kernel static_disc laplace poiseuille couette cavity_re100 dambreak
 cylinder droplet interface_profiles drop_on_surface parallel_plates"
 CASES=${CASES:-$ALL_CASES}
 JOBS=${VALIDATE_JOBS:-2}

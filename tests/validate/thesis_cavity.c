@@ -229,6 +229,16 @@ static int walls(const char *dir, struct cav *c, msph_error *e)
         return msph_error_set(e, MSPH_EINPUT, dir, 0, NULL,
                               "no boundary particle moves (no lid)");
     }
+    /* wall_treatment walls tile the solid: the cavity is its box */
+    struct rf_microsph ms;
+    if (rf_read_microsph(dir, &ms, e) != MSPH_OK)
+        return e->status;
+    if (ms.wall_treatment > 0) {
+        xl = 0.0;
+        zb = 0.0;
+        xr = ms.wall_box[0];
+        zt = ms.wall_box[1];
+    }
     c->x0 = xl;
     c->z0 = zb;
     c->l = xr - xl;

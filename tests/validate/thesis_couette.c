@@ -22,7 +22,8 @@
  *
  * over every snapshot (the start-up and the steady state).  The floor and
  * the plate are the inner wall layers found in the run (the highest
- * boundary particle below mid-height, the lowest above it); U is the
+ * boundary particle below mid-height, the lowest above it; with a
+ * wall_treatment the box sides of its MICROSPH line); U is the
  * largest u of a boundary particle; nu is INDAT's viscosity.
  *
  * Data for tests/validate/couette.gp (in OUTDIR):
@@ -85,6 +86,17 @@ static int couette(const char *dir, const char *outdir, msph_error *e)
         U = fmax(U, p[2]);
     }
     rf_free_part(&p1);
+    /* wall_treatment walls tile the solid: the floor and the plate are
+     * its box sides */
+    struct rf_microsph ms;
+    if (rf_read_microsph(dir, &ms, e) != MSPH_OK) {
+        free(t);
+        return e->status;
+    }
+    if (ms.wall_treatment > 0) {
+        zlo = 0.0;
+        zhi = ms.wall_box[1];
+    }
     double l = zhi - zlo, nu = in.viscos;
     if (!isfinite(l) || !(U > 0.0) || !(nu > 0.0)) {
         free(t);

@@ -22,7 +22,9 @@
  * The plates are the inner layers of the two walls: y = z - z_floor with
  * z_floor the highest boundary particle below mid-height (the floor's inner
  * layer) and l = z_ceiling - z_floor, z_ceiling the lowest boundary
- * particle above mid-height (the ceiling's inner layer).  nu is INDAT's
+ * particle above mid-height (the ceiling's inner layer); with a
+ * wall_treatment (docs/microsph.md) the box sides z = 0 and L dz of its
+ * MICROSPH line, where its walls end.  nu is INDAT's
  * viscosity (line 17), F the x component of MICROSPH's body_force.
  *
  * Data for tests/validate/poiseuille.gp (in OUTDIR):
@@ -166,6 +168,11 @@ static int poiseuille(const char *dir, const char *outdir, double *l2s_out,
                               "no boundary particles %s mid-height: the case "
                               "needs a floor and a ceiling",
                               isfinite(zlo) ? "above" : "below");
+    }
+    /* wall_treatment walls tile the solid: the plates are its box sides */
+    if (ms.wall_treatment > 0) {
+        zlo = 0.0;
+        zhi = ms.wall_box[1];
     }
     r.zlo = zlo;
     r.l = zhi - zlo;
