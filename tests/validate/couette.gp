@@ -11,7 +11,7 @@ set title "Velocity profiles"; set xlabel "y / l"; set ylabel "u / U"
 set xrange [0:1]; set yrange [-0.05:1.05]; set key top left
 plot for [k=0:3] "couette_particles.dat" index k u 1:2 w p pt 7 ps 0.35 t sprintf("SPH, snapshot %d", k+1), \
      for [k=2:5] "couette_series.dat" u 1:k w l lw 2 t sprintf("series %d", k-1)
-set title "rms(u_SPH - u)/U per snapshot"; set xlabel "t (s)"; set ylabel "rms / U"
+set title "rms(u(SPH) - u)/U per snapshot"; set xlabel "t (s)"; set ylabel "rms / U"
 set xrange [0:1.05]; set autoscale y; set key top right
 plot "couette_history.dat" u 1:2 w lp pt 7 ps 0.6 t "SPH"
 unset multiplot
