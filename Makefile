@@ -168,6 +168,9 @@ $(eval $(call xz_rules,8))
 # relocatable links below (-r) must not get -fopenmp, which would copy
 # libgomp into them
 $(foreach k,4 8,$(BUILD)/src_c/xz$(k)/cell_pairs_threads_2d.o $(BUILD)/src_c/xz$(k)/forces_gather_2d.o): CFLAGS += $(OMPFLAGS)
+# the force visits with their pairs prepared in SIMD lanes (LANE_CFLAGS,
+# config.mk)
+$(foreach k,4 8,$(foreach m,celij_bc_dalrymple_2d self_bc_dalrymple_2d,$(BUILD)/src_c/xz$(k)/$(m).o)): CFLAGS += $(LANE_CFLAGS)
 
 # one kind's solver modules merged into one relocatable object
 $(BUILD)/src_c/merged_xz%.o: $(SC_NAMES:%=$(BUILD)/src_c/xz$$*/%.o) $(BUILD)/src_c/state/xz$$*/sph_state.o

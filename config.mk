@@ -15,6 +15,14 @@ CDEPFLAGS  = -MMD -MP
 # pair loops inline their kernels and viscosities through the headers;
 # LTO compiled every module twice): see "C port" in the Makefile
 LTOFLAGS  :=
+# the force visits whose pairs are prepared in SIMD lanes (issue 15,
+# src_c/pair_prepare.h pair_lanes_of): the loops over the lanes of a batch
+# are vectorised.  None of these flags changes a floating-point result:
+# no errno from sqrtf (the pairs' r^2 is never negative), no trapping
+# floating-point exceptions assumed (the solver never reads the exception
+# flags), and the vectoriser's cost model (SSE2 lanes; square root and
+# division are IEEE there, no FMA, no reassociation)
+LANE_CFLAGS := -fno-math-errno -fno-trapping-math -fvect-cost-model=dynamic
 # OpenMP: the threads of the pair visits (msph --threads, --fast)
 OMPFLAGS  := -fopenmp
 # fast mode (msph solve --fast): FMA contraction and vector code for the

@@ -11,8 +11,10 @@ static inline __attribute__((always_inline)) void
 visit(struct sph_state *s, struct sph_visit_acc *acc, const struct sph_cells *v,
       struct sph_combo c)
 {
-    visit_neighbour_cells(s, acc, v->j1, v->j2, v->kind_p1, v->ini_kind_p2,
-                          v->lx2, pair_dalrymple_2d, c);
+    visit_neighbour_cells_runs(s, acc, v->j1, v->j2, v->kind_p1,
+                               v->ini_kind_p2, v->lx2, pair_dalrymple_2d,
+                               pair_dalrymple_2d_batch, pair_run_begin,
+                               pair_run_end, c);
 }
 
 void celij_bc_dalrymple_2d(struct sph_state *s, int j1, int j2, int kind_p1,

@@ -10,7 +10,9 @@ static inline __attribute__((always_inline)) void
 visit(struct sph_state *s, struct sph_visit_acc *acc, const struct sph_cells *v,
       struct sph_combo c)
 {
-    visit_same_cell(s, acc, v->j1, v->kind_p1, pair_dalrymple_2d, c);
+    visit_same_cell_runs(s, acc, v->j1, v->kind_p1, pair_dalrymple_2d,
+                         pair_dalrymple_2d_batch, pair_run_begin, pair_run_end,
+                         c);
 }
 
 void self_bc_dalrymple_2d(struct sph_state *s, int j1, int kind_p1,

@@ -33,4 +33,29 @@ struct sph_pair {
                          takes the running maximum in visc_dt) */
 };
 
+/* one particle's mass and the force sums a force pair adds to (spec
+ * algorithm.md 17.5 steps 9-14: ax, az, aTE, ar, xcor, zcor), as the pair
+ * functions of pair_prepare.h and the viscosities read and update them:
+ * copies of the state's values, loaded before and stored after the
+ * updates, which are the legacy ones in the legacy order */
+struct sph_sums {
+    float pm; /* the mass (read only) */
+    float ax, az, aTE, ar, xcor, zcor;
+};
+
+/* the values of one particle that a force pair reads (pair_prepare.h) */
+struct sph_pair_vals {
+    float up, wp, rhop, cs, pr, p;
+};
+
+/* particle i of a run of force pairs (i, j1), (i, j2), ... of one visit
+ * (cell_visit.h, the force visits): its values, read once for the run, and
+ * its sums, kept here across the run and stored after it.  i is none of
+ * its partners and the pairs of a run touch i's sums only here, so every
+ * sum gets the pair-by-pair updates in the legacy order. */
+struct sph_pair_i {
+    struct sph_pair_vals v;
+    struct sph_sums sum;
+};
+
 #endif /* MSPH_SPH_PAIR_H */

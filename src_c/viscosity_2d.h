@@ -30,6 +30,25 @@ viscosity_2d_of(int viscos, int kcor, struct sph_state *s,
     }
 }
 
+/* the same into the sums si of i and sj of j (sph_pair.h) */
+static inline __attribute__((always_inline)) void
+viscosity_2d_sums_of(int viscos, int kcor, const struct sph_state *s,
+                     const struct sph_pair *q, struct sph_sums *si,
+                     struct sph_sums *sj, float *termi, float *termj)
+{
+    switch (viscos) {
+    case 1:
+        viscosity_artificial_2d_sums(s, q, si, sj, termi, termj, kcor);
+        break;
+    case 2:
+        viscosity_laminar_2d_sums(s, q, si, sj, termi, termj, kcor);
+        break;
+    default:
+        viscosity_laminar_sps_2d_sums(s, q, si, sj, termi, termj, kcor);
+        break;
+    }
+}
+
 /* the callable twin of viscosity_2D: the dispatch to the viscosity
  * modules (extern functions, so that a hybrid build can take any of them
  * from legacy_f) */
