@@ -17,6 +17,12 @@
  *   visit_same_cell        the loops of self_BC_Dalrymple_2D,
  *                          self_BC_Monaghan_2D, pre_self_Shepard_2D,
  *                          pre_self_MLS_2D and msph_self_2D
+ * Both gather the pairs in range of each particle into batches before
+ * evaluating them in order (visit_batch_test); visit_neighbour_cells_runs
+ * and visit_same_cell_runs, which they call, also take a batch function
+ * and hooks around each particle's run of pairs (the Dalrymple force
+ * visits: the pairs prepared in SIMD lanes, docs/performance.md "Exact
+ * pair loop: lanes and hoisting").
  * msph_pair_2D, legacy_f's dispatch of a Micro-SPH pass to its pair
  * routine, has no C twin: each C module (color_cal_celij, ...) passes its
  * pair function to the visit directly. */

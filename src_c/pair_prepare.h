@@ -4,9 +4,13 @@
  * time-step monitor and the pressure term P with the tensile correction;
  * the kernel correction kcor (riemann-and-corrections.md 2, 3.2: the KC
  * sums, the KGC gradients G_i, G_j), a constant of each inlined copy;
- * the pair's viscosity; the monitor's running maximum over a visit.  Used
- * by the inline pair functions pair_dalrymple_2d and pair_monaghan_2d and
- * their visits (celij_bc_*, self_bc_*). */
+ * the pair's viscosity; the monitor's running maximum over a visit; the
+ * same for the pairs of a batch in SIMD lanes (pair_lanes_of) and the
+ * force sums of the pair (steps 9-14) on struct sph_sums, with wrappers
+ * that update the state's arrays (docs/performance.md "Exact pair loop:
+ * lanes and hoisting").  Used by the inline pair functions
+ * pair_dalrymple_2d and pair_monaghan_2d and their visits (celij_bc_*,
+ * self_bc_*). */
 #ifndef MSPH_PAIR_PREPARE_H
 #define MSPH_PAIR_PREPARE_H
 
