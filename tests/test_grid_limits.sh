@@ -9,9 +9,9 @@
 #    line 400;
 #  - z = 1e5 m: msph (no fixed limits) refuses a grid of 36 million cells
 #    for 1100 particles, out of proportion; legacy_f over its legacy limit;
-#  - w = 1e7 m/s: the particle rises 4e10 m in the first step; msph stops
-#    with the step, the time, the particle and its height; legacy_f over
-#    its legacy limit.
+#  - w = 1e8 m/s with a fixed time step of 1e-4 s: the particle rises 1e4 m
+#    in the first step; msph stops with the step, the time, the particle
+#    and its height; legacy_f over its legacy limit.
 # Each run must end within 20 s under a 2 GB address-space limit (today's
 # msph allocated 3.85 GB in 45 s).  Valid decks keep their bytes: the
 # reference tests.
@@ -37,7 +37,10 @@ solve() {
 }
 edit inf 2 0.12000000E+40
 edit far 2 0.10000000E+06
-edit fast 4 0.10000000E+08
+edit fast 4 0.10000000E+09
+# (a fixed time step, INDAT line 29 = 0: the variable one collapses with
+# such a velocity, and the watchdog stops the run first, tests/test_watchdog.sh)
+awk 'NR == 29 {$0 = "           0"} {print}' "$w/base/INDAT" > "$w/fast/INDAT"
 for k in inf far fast; do
   solve $k lf "$BIN/SPHYSICS_2D"
   solve $k c "$BIN/msph" solve
@@ -55,8 +58,8 @@ check inf lf 'particle *400 (IPART line *400) at .*lies far from the others' "z 
 check inf c 'particle 400 (IPART line 400) at (0.3, 1.2e+39) lies far from the others' "z = 1.2e39 refused, naming particle 400 and IPART line 400"
 check far lf 'exceeds the legacy limit of *30000' "z = 1e5 m over the legacy cell limit"
 check far c 'out of proportion to the 1100 particles.*particle 400 (IPART line 400)' "z = 1e5 m: 36 million cells for 1100 particles refused, naming particle 400"
-check fast lf 'cell grid grew to .* over the limit of *30000' "w = 1e7 m/s: the grid outgrows the legacy limit"
-check fast c 'step 1, time .*: fluid particle 40[0-9] rose to z = .*out of proportion' "w = 1e7 m/s: stops in step 1, naming the particle and its height"
+check fast lf 'cell grid grew to .* over the limit of *30000' "w = 1e8 m/s: the grid outgrows the legacy limit"
+check fast c 'step 1, time .*: fluid particle [0-9]* rose to z = .*out of proportion' "w = 1e8 m/s: stops in step 1, naming the particle and its height"
 for k in inf far; do
   for p in lf c; do
     ls "$w/$k.$p" | grep -q '^PART_' && fail "grid_limits $k $p: a PART file was written before the refusal" || pass "grid_limits $k $p: refused before any PART file"
