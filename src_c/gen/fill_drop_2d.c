@@ -8,10 +8,12 @@
  * and cylinders apply (add_fluid). */
 #include <math.h>
 
+#include "gen_size.h"
 #include "fortran_intrinsics.h"
 #include "gen_deck.h"
 #include "gen_msg.h"
 #include "gen_particles.h"
+#include "gen_size.h"
 
 int fill_drop_2d(struct gen_state *g)
 {
@@ -55,6 +57,11 @@ int fill_drop_2d(struct gen_state *g)
     ka = fort_nint_r8((Zc - R) / dz);
     ke = fort_nint_r8((Zc + R) / dz);
     Zs = ke * dz;
+    /* at most the square around the drop, twice with BCC (gen_size.c) */
+    GEN_TRY(gen_size_check(g,
+                           (double)(ie - ia + 1) * (double)(ke - ka + 1) *
+                               (g->lattice == 2 ? 2.0 : 1.0),
+                           lnr, g->gen_item));
     nstart = g->np;
     for (i = ia; i <= ie; i++) {
         for (k = ka; k <= ke; k++) {

@@ -23,6 +23,7 @@
 #include "gen_deck.h"
 #include "gen_msg.h"
 #include "gen_particles.h"
+#include "gen_size.h"
 
 int fill_part_2d(struct gen_state *g)
 {
@@ -95,6 +96,15 @@ int fill_part_2d(struct gen_state *g)
     snprintf(g->gen_item, sizeof g->gen_item, "fill region %s",
              fmt_int(g->nfill).s);
     g->gen_line = g->ln_fluid;
+    /* at most: every column from the lowest floor (the inclined one at
+     * its lowest, or z = 0) to the top, twice with BCC (gen_size.c) */
+    {
+        double lowest = fmin(0.0, (i2 - i1) * dx * tan_beta);
+        double rows = floor(Z2 / dz) - floor(fmin(lowest, Z1) / dz) + 2.0;
+        double n = (double)(i2 - i1 + 1) * (rows > 1.0 ? rows : 1.0) *
+                   (g->lattice == 2 ? 2.0 : 1.0);
+        GEN_TRY(gen_size_check(g, n, g->ln_fluid, g->gen_item));
+    }
     nstart = g->np;
     nsc = 0;
     nbcc = 0;
