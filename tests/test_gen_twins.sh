@@ -11,6 +11,8 @@
 #     msph_gen_run (the entry of msph gen), not a function of its name;
 #   - gen_log.c has no Fortran routine: it writes what the Fortran writes
 #     with write(6,...) (the generator log);
+#   - gen_size.c has none either: msph gen's count before it makes
+#     (issue 17); SPHYSICSgen_2D keeps the legacy's fixed limit;
 #   - the headers hold declarations and the state (gen_state.h mirrors
 #     common_gen.2D), no routine: only the listed ones may exist.
 set -u
@@ -22,7 +24,7 @@ OTHER="deck_read	compat/io/list_directed.c	ld_read
 deck_nextline	compat/io/list_directed.c	ld_nextline
 deck_conv	compat/io/list_directed.c	ld_conv_value
 SPHYSICSgen_2D	src_c/gen/sphysicsgen_2d.c	msph_gen_run"
-C_ONLY="gen_log"
+C_ONLY="gen_log gen_size"
 HEADERS="gen_checks.h gen_deck.h gen_msg.h gen_msph.h gen_particles.h gen_state.h gen_write.h msph_gen.h"
 
 n=0; missing=""; nofunc=""

@@ -8,12 +8,11 @@
  * and cylinders apply (add_fluid). */
 #include <math.h>
 
-#include "gen_size.h"
 #include "fortran_intrinsics.h"
+#include "gen_checks.h"
 #include "gen_deck.h"
 #include "gen_msg.h"
 #include "gen_particles.h"
-#include "gen_size.h"
 
 int fill_drop_2d(struct gen_state *g)
 {

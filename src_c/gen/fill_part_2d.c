@@ -20,10 +20,10 @@
 #include <stdio.h>
 
 #include "fortran_intrinsics.h"
+#include "gen_checks.h"
 #include "gen_deck.h"
 #include "gen_msg.h"
 #include "gen_particles.h"
-#include "gen_size.h"
 
 int fill_part_2d(struct gen_state *g)
 {

@@ -6,7 +6,7 @@
  * /proc/meminfo, the free space of the output folder) is refused before
  * anything is made or written.  MSPH_GEN_LARGE=1 goes on all the same;
  * MSPH_GEN_MEM_MB sets the memory taken as available (tests). */
-#include "gen_size.h"
+#include "gen_checks.h"
 
 #include <stdio.h>
 #include <stdlib.h>
