@@ -19,7 +19,7 @@ set -u
 . "$(dirname "$0")/tools/common.sh"
 w=$(tmpdir); trap 'rm -rf "$w"' EXIT
 deck=$REPO/inputs/short/s05_cubic_symplectic_periodic_double.txt
-mkdir -p "$w/base" && (cd "$w/base" && "$BIN/SPHYSICSgen_2D" < "$deck" > gen.log 2>&1) ||
+gen_folder "$deck" "$w/base" ||
   { fail "grid_limits: the generator failed on $deck"; exit 1; }
 # edit LABEL FIELD VALUE: IPART line 400 with field FIELD (1 x, 2 z, 4 w)
 # set to VALUE (E16.8), in $w/LABEL

@@ -10,7 +10,7 @@ set -u
 . "$(dirname "$0")/tools/common.sh"
 w=$(tmpdir); trap 'rm -rf "$w"' EXIT
 deck=$(ls "$REPO"/inputs/short/s02_*.txt)
-mkdir -p "$w/base" && (cd "$w/base" && "$BIN/SPHYSICSgen_2D" < "$deck" > gen.log 2>&1) ||
+gen_folder "$deck" "$w/base" ||
   { fail "ipart_fields: the generator failed on $deck"; exit 1; }
 for c in tab cr; do
   case $c in tab) ch='\t' ;; cr) ch='\r' ;; esac

@@ -17,7 +17,7 @@ set -u
 . "$(dirname "$0")/tools/common.sh"
 w=$(tmpdir); trap 'rm -rf "$w"' EXIT
 deck=$(ls "$REPO"/inputs/short/s02_*.txt)
-mkdir -p "$w/base" && (cd "$w/base" && "$BIN/SPHYSICSgen_2D" < "$deck" > gen.log 2>&1) ||
+gen_folder "$deck" "$w/base" ||
   { fail "snapshot_limit: the generator failed on $deck"; exit 1; }
 for p in lf c; do
   case $p in lf) prog=("$BIN/SPHYSICS_2D") ;; c) prog=("$BIN/msph" solve) ;; esac

@@ -13,7 +13,7 @@ set -u
 . "$(dirname "$0")/tools/common.sh"
 w=$(tmpdir); trap 'rm -rf "$w"' EXIT
 deck=$(ls "$REPO"/inputs/short/s01_*.txt)
-mkdir -p "$w/base" && (cd "$w/base" && "$BIN/SPHYSICSgen_2D" < "$deck" > gen.log 2>&1) ||
+gen_folder "$deck" "$w/base" ||
   { fail "watchdog: the generator failed on $deck"; exit 1; }
 # finite_part FILE: 0 when every field of FILE is a finite number and
 # every density (field 5) is positive

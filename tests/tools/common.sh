@@ -31,6 +31,9 @@ cmp_files() {
   done
   echo "$bad"
 }
+# gen_folder DECK DIR: legacy_f's generator on DECK in the new folder DIR
+# (its log in DIR/gen.log); the generator's status
+gen_folder() { mkdir -p "$2" && (cd "$2" && "$BIN/SPHYSICSgen_2D" < "$1" > gen.log 2>&1); }
 # run_gen DECK: the generator of the program under test on DECK, in the
 # current folder: legacy_f's reads the deck on stdin; with
 # GEN_TAKES_PATH=1 (msph gen) the deck path is an argument
